@@ -1,0 +1,52 @@
+#pragma once
+// The abstract ODE that CvodeIntegrator integrates. It knows nothing of particles: the physics side
+// (dynamics/StressControlledModel) implements it. Three callbacks, as in SUNDIALS' own examples
+// (right-hand side, Newton linear system, roots), plus error weights and a per-step hook.
+#include <vector>
+
+#include "shearjam/core/Types.hpp"
+
+namespace shearjam::integrate {
+
+// What the system asks of the integrator after an accepted internal step.
+struct StepRequest {
+  // The right-hand side changed discontinuously at this time (or the state was edited in place):
+  // CVodeReInit at the current time and state before going on.
+  bool restart = false;
+  // Upper bound for the next step size (<= 0: no bound).
+  Real maxStep = 0;
+};
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+
+  virtual Index size() const = 0;
+
+  // ydot = f(t, y). Throw RecoverableError when a smaller step may cure the failure, anything
+  // else for a fatal one.
+  virtual void rhs(Real t, const Real* y, Real* ydot) = 0;
+
+  // Prepare the Newton solve of M x = b with M ~ I - gamma J(t, y). When jacobianOk is true the
+  // system may reuse the Jacobian data of its last evaluation and only rebuild M for the new gamma.
+  // Returns true when the Jacobian data were (re)computed at this y (CVODE's jcur).
+  virtual bool newtonSetup(Real t, const Real* y, Real gamma, bool jacobianOk) = 0;
+
+  // Solve M x = b in place (b on entry, x on exit), M from the last newtonSetup.
+  virtual void newtonSolve(Real* b) = 0;
+
+  // Error weights w_i for CVODE's weighted RMS norm; the usual choice is 1 / (rtol |y_i| + atol_i),
+  // but a system may measure positions in physical units instead (numerics.md, "Tolerances").
+  virtual void errorWeights(const Real* y, Real rtol, Real* w) const = 0;
+
+  // Root functions g_k(t, y); CVODE locates their sign changes.
+  virtual Index numRoots() const { return 0; }
+  virtual void roots(Real /*t*/, const Real* /*y*/, Real* /*g*/) {}
+  // Per root: -1 only falling, +1 only rising, 0 both.
+  virtual std::vector<int> rootDirections() const { return std::vector<int>(numRoots(), 0); }
+
+  // Called after every accepted internal step with the new state.
+  virtual StepRequest afterStep(Real /*t*/, const Real* /*y*/) { return {}; }
+};
+
+}  // namespace shearjam::integrate
