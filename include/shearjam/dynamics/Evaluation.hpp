@@ -1,0 +1,35 @@
+#pragma once
+// Everything one evaluation of the stress-controlled model produces at a state y: the pair
+// geometries, the forces, both velocity solves, the shear rate and the state rates.
+#include <Eigen/Core>
+#include <vector>
+
+#include "shearjam/physics/PairGeometry.hpp"
+
+namespace shearjam {
+
+struct Evaluation {
+  std::vector<Real> state;      // the y this evaluation belongs to (memo key)
+  std::vector<Vec2> position;   // unwrapped centres
+  Real strain = 0;
+  std::vector<PairGeometry> pairs;  // aligned with the pair list
+
+  Eigen::VectorXd contactForce;     // F_c: forces and torques of the contacts (rate independent)
+  Eigen::VectorXd strainForcing;    // R_FE : E_hat (unit rate)
+  Eigen::VectorXd velocityContact;  // V_c = R^-1 F_c
+  Eigen::VectorXd velocityUnitRate; // V_h = R^-1 R_FE:E_hat
+  Eigen::VectorXd velocity;         // V = V_c + gdot V_h (non-affine velocity, spin)
+  Eigen::VectorXd rates;            // dy/dt
+
+  Real imposedStress = 0;
+  Real contactStressXY = 0;          // (1/A) sum of W_xy over contacts
+  Real rateIndependentStressXY = 0;  // sigma_I
+  Real unitRateStressXY = 0;         // sigma_P (>= 1: includes the solvent)
+  Real shearRate = 0;                // gdot
+  Real maxNonaffineVelocity = 0;     // max_i |V_i|
+
+  // Per listed pair, with friction: relative sliding velocity v_t and cone rate.
+  std::vector<Real> slidingVelocity, coneRate;
+};
+
+}  // namespace shearjam

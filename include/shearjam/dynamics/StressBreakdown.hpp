@@ -1,0 +1,30 @@
+#pragma once
+// The bulk stress of an evaluation split by source and by rate dependence, and the per-particle
+// stresses (model.md §5). Computed from the explicit stresslet formulas (the model's own shear
+// rate uses the equivalent dot-product form; a test checks that the two agree).
+#include <vector>
+
+#include "shearjam/core/SymTensor2.hpp"
+#include "shearjam/dynamics/Evaluation.hpp"
+
+namespace shearjam {
+
+class StressControlledModel;
+
+struct StressBreakdown {
+  SymTensor2 contact;      // (1/A) sum of W over contacts
+  SymTensor2 lubrication;  // (1/A) sum of stresslets (velocities and strain)
+  SymTensor2 solvent;      // 2 gdot E_hat
+  SymTensor2 rateIndependent;  // sigma_I: contacts and the stresslets of V_c
+  SymTensor2 unitRate;         // sigma_P: stresslets of V_h, R_SE:E_hat and the solvent at gdot = 1
+  SymTensor2 total;
+  std::vector<SymTensor2> perParticle;  // S_i (not divided by the area), contacts split by radius
+
+  // P = -(sigma_xx + sigma_yy) / 2 (2D trace, model.md §5).
+  Real pressure() const { return -0.5 * total.trace(); }
+  Real particlePressure(std::size_t i) const { return -0.5 * perParticle[i].trace(); }
+};
+
+StressBreakdown computeStress(const StressControlledModel& model, const Evaluation& e);
+
+}  // namespace shearjam

@@ -1,0 +1,47 @@
+#pragma once
+// Regularised pairwise lubrication, model.md §3 (Mari et al., J. Rheol. 58, 1693 (2014), with the
+// gap functions shifted to vanish at the cutoff so that R is continuous in the positions).
+#include "shearjam/core/SymTensor2.hpp"
+#include "shearjam/physics/PairGeometry.hpp"
+#include "shearjam/physics/PairVectors.hpp"
+#include "shearjam/physics/ResistanceCoefficients.hpp"
+
+namespace shearjam {
+
+struct LubricationParameters {
+  Real regularisation = 1e-3;  // delta
+  Real cutoff = 0.5;           // xi_c, reduced gap beyond which a pair does not interact
+};
+
+struct GapFunctions {
+  Real L1 = 0;    // 1/(xi_+ + delta) - 1/(xi_c + delta)
+  Real Llog = 0;  // log((xi_c + delta)/(xi_+ + delta))
+};
+
+struct PairStresslets {
+  SymTensor2 onI, onJ;
+};
+
+class Lubrication {
+ public:
+  explicit Lubrication(LubricationParameters p);
+
+  const LubricationParameters& parameters() const { return p_; }
+  bool interacts(const PairGeometry& g) const { return g.reducedGap < p_.cutoff; }
+  GapFunctions gapFunctions(Real reducedGap) const;
+
+  // The pair's 6x6 contribution to R (unknowns u_x, u_y, omega of i then j).
+  PairMatrix resistance(const PairGeometry& g, const ResistanceCoefficients& c) const;
+  // R_FE : E_hat, the force and torque on i and j at unit shear rate.
+  PairVector strainForcing(const PairGeometry& g, const ResistanceCoefficients& c) const;
+  // Stresslet of non-affine velocities v (V_i, Omega'_i, V_j, Omega'_j), without the strain part.
+  PairStresslets velocityStresslet(const PairGeometry& g, const ResistanceCoefficients& c,
+                                   const PairVector& v) const;
+  // The strain part (R_SE : E_hat) of the stresslet at unit shear rate.
+  PairStresslets strainStresslet(const PairGeometry& g, const ResistanceCoefficients& c) const;
+
+ private:
+  LubricationParameters p_;
+};
+
+}  // namespace shearjam

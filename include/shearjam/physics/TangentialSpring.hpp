@@ -1,0 +1,62 @@
+#pragma once
+// Tangential spring with a Coulomb cap, model.md §4 (Luding, Granular Matter 10, 235 (2008); in 2D
+// the spring is one scalar s along t). Force on i: +k_t s t, on j: -k_t s t; torques a_i k_t s and
+// a_j k_t s. The spring history s is ODE state; this class only evaluates laws of it.
+#include <Eigen/Core>
+#include <limits>
+
+#include "shearjam/physics/PairGeometry.hpp"
+#include "shearjam/physics/PairVectors.hpp"
+
+namespace shearjam {
+
+struct TangentialSpringParameters {
+  Real stiffness = 50;                                    // k_t in F0/a
+  Real friction = std::numeric_limits<Real>::infinity();  // mu; infinity: never slides
+  Real relaxationTime = 1e-3;                             // tau_r: out of contact ds/dt = -s / tau_r
+};
+
+// Whether a contact spring follows the surfaces (stick) or rides the Coulomb cone (slide).
+enum class SpringMode { Stick, Slide };
+
+// Coefficients of a linear map of the state rates onto a pair scalar: the rates of x_i, y_i,
+// theta_i, x_j, y_j, theta_j, and of the strain (through the Lees–Edwards image velocity).
+struct RateRow {
+  PairVector onParticles = PairVector::Zero();
+  Real onStrain = 0;
+  Real apply(const PairVector& pairRates, Real strainRate) const {
+    return onParticles.dot(pairRates) + onStrain * strainRate;
+  }
+};
+
+class TangentialSpring {
+ public:
+  TangentialSpring(TangentialSpringParameters p, Real boxHeight);
+
+  const TangentialSpringParameters& parameters() const { return p_; }
+  bool finiteFriction() const { return p_.friction < std::numeric_limits<Real>::infinity(); }
+
+  // (F_i, T_i, F_j, T_j) for spring value s.
+  PairVector force(const PairGeometry& g, Real s) const;
+  // d(force on i)/d(r_ij) at fixed s: -(k_t s / r) n t^T (from dt/dr = -n t^T / r).
+  Eigen::Matrix2d forceJacobian(const PairGeometry& g, Real s) const;
+  // d(F_i, T_i, F_j, T_j)/ds.
+  PairVector forceDerivative(const PairGeometry& g) const;
+
+  // Relative surface velocity of j against i at the contact,
+  // v_t = t.(U_j - U_i) - (a_i omega_i + a_j omega_j), as a map of the state rates.
+  RateRow slidingVelocity(const PairGeometry& g) const;
+  // (mu / k_t) dF_n/dt for normal stiffness k_n: the rate at which the cone radius mu F_n / k_t moves.
+  RateRow coneRate(const PairGeometry& g, Real normalStiffness) const;
+
+  // The Coulomb rule with a continuous rate (numerics.md "Friction and switches"): sticking,
+  // ds/dt = v_t; sliding, ds/dt = sgn(s) min(sgn(s) v_t, cone rate).
+  static Real springRate(SpringMode mode, Real s, Real vt, Real coneRate);
+  static bool coneBranchActive(SpringMode mode, Real s, Real vt, Real coneRate);
+
+ private:
+  TangentialSpringParameters p_;
+  Real boxHeight_;
+};
+
+}  // namespace shearjam

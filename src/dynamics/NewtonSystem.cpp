@@ -1,0 +1,197 @@
+#include "shearjam/dynamics/NewtonSystem.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "shearjam/dynamics/StressControlledModel.hpp"
+
+namespace shearjam {
+
+void NewtonSystem::linearise(const StressControlledModel& model, const Evaluation& e, long patternVersion) {
+  const StateLayout& L = model.layout();
+  particles_ = L.particles;
+  springs_ = L.springCapacity;
+  n_ = L.size();
+  boxHeight_ = model.box().ly();
+  shearRate_ = e.shearRate;
+  patternVersion_ = patternVersion;
+  const auto& friction = model.friction();
+  const auto& contact = model.contact();
+  relaxationRate_ = friction ? 1 / friction->parameters().relaxationTime : 0;
+
+  R_ = model.resistance().matrix();
+  // c = R_FE:E_hat + R u_hat with u_hat = (y_i, 0, -1/2) per particle.
+  Eigen::VectorXd uhat = Eigen::VectorXd::Zero(3 * particles_);
+  for (Index i = 0; i < particles_; ++i) {
+    uhat(3 * i) = e.state[L.y(i)];
+    uhat(3 * i + 2) = -0.5;
+  }
+  c_ = e.strainForcing + R_ * uhat;
+
+  gradient_ = Eigen::VectorXd::Zero(n_);
+  forceByStrain_ = Eigen::VectorXd::Zero(3 * particles_);
+  contacts_.clear();
+  springRows_.assign(springs_, SpringRow{});
+  const auto& slotOf = model.springSlots().slotOf();
+  const Real area = model.box().area();
+  const Eigen::VectorXd& Vh = e.velocityUnitRate;
+  if (contact) {
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      const PairGeometry& g = e.pairs[k];
+      ContactBlock b;
+      b.i = g.i;
+      b.j = g.j;
+      b.image = g.image;
+      b.slot = friction ? slotOf[k] : -1;
+      const bool touching = NormalContact::inContact(g);
+      Vec2 F = contact->forceOnI(g);
+      if (touching) {
+        b.forceJacobian = contact->forceJacobian(g);
+        if (b.slot >= 0) {
+          const Real s = e.state[L.spring(b.slot)];
+          b.forceJacobian += friction->forceJacobian(g, s);
+          b.forceBySpring = friction->forceDerivative(g);
+          const PairVector fs = friction->force(g, s);
+          F += Vec2{fs(0), fs(1)};
+        }
+        // d gdot / dy = -(1 / (A sigma_P)) (dW_xy/dy - K^T V_h), W_xy = (r_x F_y + r_y F_x) / 2.
+        const Eigen::Matrix2d& J = b.forceJacobian;
+        Eigen::RowVector2d dW(0.5 * F.y, 0.5 * F.x);
+        dW += 0.5 * (g.r.x * J.row(1) + g.r.y * J.row(0));
+        const Eigen::RowVector2d dVF =
+            (Eigen::Vector2d(Vh(3 * g.i), Vh(3 * g.i + 1)) - Eigen::Vector2d(Vh(3 * g.j), Vh(3 * g.j + 1)))
+                .transpose() * J;
+        const Eigen::RowVector2d dr = -(dW - dVF) / (area * e.unitRateStressXY);
+        gradient_(L.x(g.j)) += dr(0);
+        gradient_(L.y(g.j)) += dr(1);
+        gradient_(L.x(g.i)) -= dr(0);
+        gradient_(L.y(g.i)) -= dr(1);
+        gradient_(L.strain()) += -g.image * boxHeight_ * dr(0);
+        if (b.slot >= 0) {
+          const PairVector& dFds = b.forceBySpring;
+          const Real dWds = 0.5 * (g.r.x * dFds(1) + g.r.y * dFds(0));
+          PairVector vh;
+          vh << Vh.segment<3>(3 * g.i), Vh.segment<3>(3 * g.j);
+          gradient_(L.spring(b.slot)) += -(dWds - vh.dot(dFds)) / (area * e.unitRateStressXY);
+        }
+        // d F / d gamma through the image shift: dr/dgamma = -m L_y x_hat.
+        const Eigen::Vector2d dFi = -g.image * boxHeight_ * J.col(0);
+        forceByStrain_.segment<2>(3 * g.i) += dFi;
+        forceByStrain_.segment<2>(3 * g.j) -= dFi;
+      }
+      contacts_.push_back(b);
+      if (b.slot >= 0) {
+        SpringRow& row = springRows_[b.slot];
+        row.i = g.i;
+        row.j = g.j;
+        row.followsVelocity = touching;
+        if (touching) {
+          const SpringMode mode = model.springMode(b.slot);
+          const Real s = e.state[L.spring(b.slot)];
+          const bool cone = friction->finiteFriction() &&
+                            TangentialSpring::coneBranchActive(mode, s, e.slidingVelocity[k], e.coneRate[k]);
+          row.row = cone ? friction->coneRate(g, contact->stiffness()) : friction->slidingVelocity(g);
+          if (cone && s < 0) {
+            row.row.onParticles = -row.row.onParticles;
+            row.row.onStrain = -row.row.onStrain;
+          }
+        }
+      }
+    }
+  }
+  linearised_ = true;
+}
+
+template <class Emit>
+void NewtonSystem::emitEntries(Real gamma, Emit&& emit) const {
+  const Index np = 3 * particles_, strainCol = n_ - 1;
+  // R, and the affine term -gamma gdot R D: column y_i gains -gamma gdot R[:, x_i].
+  for (Index col = 0; col < R_.outerSize(); ++col)
+    for (Eigen::SparseMatrix<Real>::InnerIterator it(R_, col); it; ++it) {
+      emit(it.row(), col, it.value());
+      if (col % 3 == 0) emit(it.row(), col + 1, -gamma * shearRate_ * it.value());
+    }
+  // -gamma K for every listed pair (explicit zeros out of contact keep the pattern fixed).
+  for (const ContactBlock& b : contacts_) {
+    const Index rows[2] = {3 * static_cast<Index>(b.i), 3 * static_cast<Index>(b.j)};
+    const Real sign[2][2] = {{-1, 1}, {1, -1}};  // dF_a/dx_b for a, b in {i, j}
+    for (int a = 0; a < 2; ++a)
+      for (int c = 0; c < 2; ++c)
+        for (int r = 0; r < 2; ++r)
+          for (int q = 0; q < 2; ++q)
+            emit(rows[a] + r, rows[c] + q, -gamma * sign[a][c] * b.forceJacobian(r, q));
+    if (b.slot >= 0)
+      for (int a = 0; a < 2; ++a)
+        for (int r = 0; r < 3; ++r) emit(rows[a] + r, np + b.slot, -gamma * b.forceBySpring(3 * a + r));
+  }
+  // Spring rows.
+  for (Index s = 0; s < springs_; ++s) {
+    const SpringRow& row = springRows_[s];
+    emit(np + s, np + s, row.followsVelocity ? 1.0 : 1.0 + gamma * relaxationRate_);
+    if (row.i < 0) continue;
+    const Index cols[2] = {3 * static_cast<Index>(row.i), 3 * static_cast<Index>(row.j)};
+    for (int a = 0; a < 2; ++a)
+      for (int r = 0; r < 3; ++r)
+        emit(np + s, cols[a] + r, row.followsVelocity ? -row.row.onParticles(3 * a + r) : 0.0);
+  }
+  // Dense strain column and row (the stress coupling).
+  for (Index r = 0; r < np; ++r) emit(r, strainCol, -(gamma * forceByStrain_(r) + c_(r)));
+  for (Index s = 0; s < springs_; ++s) {
+    const SpringRow& row = springRows_[s];
+    emit(np + s, strainCol, row.followsVelocity ? -row.row.onStrain : 0.0);
+  }
+  for (Index col = 0; col < strainCol; ++col) emit(strainCol, col, -gamma * gradient_(col));
+  emit(strainCol, strainCol, 1 - gamma * gradient_(strainCol));
+}
+
+void NewtonSystem::buildPattern() {
+  std::vector<std::pair<long, long>> entries;  // (col, row)
+  emitEntries(1.0, [&](Index r, Index c, Real) { entries.emplace_back(c, r); });
+  std::vector<std::size_t> order(entries.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return entries[a] < entries[b]; });
+  matrix_ = linalg::CscMatrix{};
+  matrix_.rows = matrix_.cols = n_;
+  matrix_.colPtr.assign(n_ + 1, 0);
+  entryPosition_.assign(entries.size(), 0);
+  std::pair<long, long> last{-1, -1};
+  for (std::size_t k : order) {
+    if (entries[k] != last) {
+      matrix_.rowIdx.push_back(entries[k].second);
+      ++matrix_.colPtr[entries[k].first + 1];
+      last = entries[k];
+    }
+    entryPosition_[k] = static_cast<Index>(matrix_.rowIdx.size()) - 1;
+  }
+  for (Index c = 0; c < n_; ++c) matrix_.colPtr[c + 1] += matrix_.colPtr[c];
+  matrix_.values.assign(matrix_.rowIdx.size(), 0.0);
+  klu_.forgetPattern();
+  builtPatternVersion_ = patternVersion_;
+}
+
+void NewtonSystem::factorize(Real gamma) {
+  if (builtPatternVersion_ != patternVersion_ || matrix_.cols != n_) buildPattern();
+  std::fill(matrix_.values.begin(), matrix_.values.end(), 0.0);
+  std::size_t k = 0;
+  emitEntries(gamma, [&](Index, Index, Real v) { matrix_.values[entryPosition_[k++]] += v; });
+  klu_.factor(matrix_);
+}
+
+void NewtonSystem::solve(Real* b) {
+  const Index np = 3 * particles_;
+  const Real bStrain = b[n_ - 1];
+  Eigen::Map<Eigen::VectorXd> bp(b, np);
+  const Eigen::VectorXd bpOld = bp;
+  // Spring rows first: they need the untransformed particle part.
+  for (Index s = 0; s < springs_; ++s) {
+    const SpringRow& row = springRows_[s];
+    if (!row.followsVelocity) continue;
+    PairVector pb;
+    pb << bpOld.segment<3>(3 * row.i), bpOld.segment<3>(3 * row.j);
+    b[np + s] -= row.row.apply(pb, bStrain);
+  }
+  bp = R_ * bpOld - c_ * bStrain;
+  klu_.solve(b);
+}
+
+}  // namespace shearjam

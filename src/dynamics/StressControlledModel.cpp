@@ -1,0 +1,348 @@
+#include "shearjam/dynamics/StressControlledModel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "shearjam/core/Errors.hpp"
+#include "shearjam/dynamics/NewtonSystem.hpp"
+
+namespace shearjam {
+
+StressControlledModel::StressControlledModel(Scene scene)
+    : scene_(std::move(scene)),
+      box_(scene_.lx, scene_.ly),
+      lubrication_(scene_.lubrication ? std::optional<Lubrication>(Lubrication(*scene_.lubrication))
+                                      : std::nullopt),
+      resistance_(scene_.radius, lubrication_),
+      newton_(std::make_unique<NewtonSystem>()) {
+  if (scene_.radius.empty()) throw InputError("the scene has no particles");
+  if (scene_.contact) contact_.emplace(*scene_.contact);
+  if (scene_.friction) {
+    if (!scene_.contact) throw InputError("friction needs contacts");
+    friction_.emplace(*scene_.friction, scene_.ly);
+  }
+  const Real range = lubrication_ ? lubrication_->parameters().cutoff : 0;
+  pairList_ = std::make_unique<NeighbourList>(box_, scene_.radius, range, scene_.skin);
+  layout_.particles = static_cast<Index>(scene_.radius.size());
+  if (contact_) {
+    // Position tolerance ~1e-3 of a typical overlap F/k_n with F ~ the imposed stress times a.
+    tolerances_.position = 1e-3 / contact_->stiffness();
+    tolerances_.angle = tolerances_.position;
+  }
+  if (friction_) {
+    const Real mu = friction_->parameters().friction;
+    tolerances_.spring = 1e-3 * std::min<Real>(mu, 1) / friction_->parameters().stiffness;
+  }
+}
+
+StressControlledModel::~StressControlledModel() = default;
+
+std::vector<Real> StressControlledModel::makeState(const std::vector<Vec2>& positions,
+                                                   const std::vector<Real>& angles, Real strain) {
+  if (positions.size() != scene_.radius.size() || angles.size() != scene_.radius.size())
+    throw InputError("configuration size does not match the number of particles");
+  pairList_->build(positions, strain);
+  if (friction_) {
+    // Capacity about twice the current pair count (numerics.md), so rebuilds rarely run out.
+    const Index capacity = std::max<Index>(16, 2 * static_cast<Index>(pairList_->pairs().size()));
+    slots_ = SpringSlots(capacity);
+    modes_.assign(capacity, SpringMode::Stick);
+    layout_.springCapacity = capacity;
+  }
+  rebuildPairList(positions, strain);
+  std::vector<Real> y(layout_.size(), 0.0);
+  for (Index i = 0; i < layout_.particles; ++i) {
+    y[layout_.x(i)] = positions[i].x;
+    y[layout_.y(i)] = positions[i].y;
+    y[layout_.angle(i)] = angles[i];
+  }
+  y[layout_.strain()] = strain;
+  invalidate();
+  return y;
+}
+
+void StressControlledModel::rebuildPairList(const std::vector<Vec2>& positions, Real strain) {
+  pairList_->build(positions, strain);
+  const auto& pairs = pairList_->pairs();
+  if (friction_) needsResize_ = !slots_.assign(pairs);
+  resistance_.setPattern(pairs);
+  coefficients_.clear();
+  if (lubrication_) {
+    coefficients_.reserve(pairs.size());
+    for (const PairIndex& p : pairs)
+      coefficients_.push_back(ResistanceCoefficients::forRadii(scene_.radius[p.i], scene_.radius[p.j]));
+  }
+  ++patternVersion_;
+  invalidate();
+}
+
+std::vector<Real> StressControlledModel::resizeState(const std::vector<Real>& y) {
+  const Index oldCapacity = layout_.springCapacity;
+  Index capacity = oldCapacity;
+  while (true) {
+    capacity = capacity * 3 / 2 + 16;
+    slots_.grow(capacity);
+    if (slots_.assign(pairList_->pairs())) break;
+  }
+  modes_.resize(capacity, SpringMode::Stick);
+  StateLayout grown = layout_;
+  grown.springCapacity = capacity;
+  std::vector<Real> out(grown.size(), 0.0);
+  std::copy(y.begin(), y.begin() + 3 * layout_.particles + oldCapacity, out.begin());
+  out[grown.strain()] = y[layout_.strain()];
+  layout_ = grown;
+  needsResize_ = false;
+  ++patternVersion_;
+  invalidate();
+  return out;
+}
+
+Real StressControlledModel::springValue(const Real* y, std::size_t pairIndex) const {
+  if (!friction_) return 0;
+  const Index slot = slots_.slotOf()[pairIndex];
+  return slot >= 0 ? y[layout_.spring(slot)] : 0;
+}
+
+const Evaluation& StressControlledModel::evaluate(const Real* y) {
+  const Index n = layout_.size();
+  if (static_cast<Index>(cache_.state.size()) == n &&
+      std::memcmp(cache_.state.data(), y, sizeof(Real) * n) == 0)
+    return cache_;
+  computeEvaluation(y, cache_);
+  return cache_;
+}
+
+void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
+  const Index N = layout_.particles, n = layout_.size();
+  e.state.assign(y, y + n);
+  e.position.resize(N);
+  for (Index i = 0; i < N; ++i) e.position[i] = {y[layout_.x(i)], y[layout_.y(i)]};
+  e.strain = y[layout_.strain()];
+  for (Index i = 0; i < n; ++i)
+    if (!std::isfinite(y[i])) throw RecoverableError("state is not finite");
+
+  const auto& pairs = pairList_->pairs();
+  e.pairs.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    e.pairs[k] = makePairGeometry(box_, e.position, scene_.radius, pairs[k], e.strain);
+
+  // Rate-independent forces (contacts) and their stress W = sym(r_ij F_i^T) (model.md §5).
+  e.contactForce = Eigen::VectorXd::Zero(3 * N);
+  Real contactW = 0;
+  if (contact_) {
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      const PairGeometry& g = e.pairs[k];
+      if (!NormalContact::inContact(g)) continue;
+      Vec2 F = contact_->forceOnI(g);
+      PairVector f = PairVector::Zero();
+      f(0) = F.x;
+      f(1) = F.y;
+      f(3) = -F.x;
+      f(4) = -F.y;
+      if (friction_) {
+        const PairVector fs = friction_->force(g, springValue(y, k));
+        f += fs;
+        F += Vec2{fs(0), fs(1)};
+      }
+      e.contactForce.segment<3>(3 * g.i) += f.head<3>();
+      e.contactForce.segment<3>(3 * g.j) += f.tail<3>();
+      contactW += sym(g.r, F).xy;
+    }
+  }
+  // Unit-rate strain forcing and the strain part of the stresslet.
+  e.strainForcing = Eigen::VectorXd::Zero(3 * N);
+  Real strainStressletXY = 0;
+  if (lubrication_) {
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      const PairGeometry& g = e.pairs[k];
+      if (!lubrication_->interacts(g)) continue;
+      const PairVector f = lubrication_->strainForcing(g, coefficients_[k]);
+      e.strainForcing.segment<3>(3 * g.i) += f.head<3>();
+      e.strainForcing.segment<3>(3 * g.j) += f.tail<3>();
+      const PairStresslets S = lubrication_->strainStresslet(g, coefficients_[k]);
+      strainStressletXY += S.onI.xy + S.onJ.xy;
+    }
+  }
+
+  resistance_.assembleAndFactorize(e.pairs, coefficients_);
+  ++rhsFactorizations_;
+  e.velocityContact = e.contactForce;
+  resistance_.solveInPlace(e.velocityContact);
+  e.velocityUnitRate = e.strainForcing;
+  if (lubrication_) resistance_.solveInPlace(e.velocityUnitRate);
+
+  // Stress control (model.md §5). The velocity stresslet's xy part follows from the symmetry
+  // E_hat : S_velocity(V) = -V . (R_FE : E_hat), so sigma_I and sigma_P need two dot products.
+  const Real area = box_.area();
+  e.imposedStress = imposedStress_;
+  e.contactStressXY = contactW / area;
+  e.rateIndependentStressXY = (contactW - e.velocityContact.dot(e.strainForcing)) / area;
+  e.unitRateStressXY = 1 + (strainStressletXY - e.velocityUnitRate.dot(e.strainForcing)) / area;
+  e.shearRate = (imposedStress_ - e.rateIndependentStressXY) / e.unitRateStressXY;
+  e.velocity = e.velocityContact + e.shearRate * e.velocityUnitRate;
+
+  e.rates.resize(n);
+  e.maxNonaffineVelocity = 0;
+  for (Index i = 0; i < N; ++i) {
+    const Real vx = e.velocity(3 * i), vy = e.velocity(3 * i + 1);
+    e.maxNonaffineVelocity = std::max(e.maxNonaffineVelocity, std::hypot(vx, vy));
+    e.rates(layout_.x(i)) = vx + e.shearRate * y[layout_.y(i)];
+    e.rates(layout_.y(i)) = vy;
+    e.rates(layout_.angle(i)) = e.velocity(3 * i + 2) - 0.5 * e.shearRate;
+  }
+  e.rates(layout_.strain()) = e.shearRate;
+  computeSpringRates(y, e);
+}
+
+void StressControlledModel::computeSpringRates(const Real* y, Evaluation& e) const {
+  e.slidingVelocity.clear();
+  e.coneRate.clear();
+  if (!friction_) return;
+  const Real relax = 1 / friction_->parameters().relaxationTime;
+  for (Index s = 0; s < layout_.springCapacity; ++s) e.rates(layout_.spring(s)) = -relax * y[layout_.spring(s)];
+  e.slidingVelocity.assign(e.pairs.size(), 0.0);
+  e.coneRate.assign(e.pairs.size(), 0.0);
+  const auto& slotOf = slots_.slotOf();
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    const Index slot = slotOf[k];
+    if (slot < 0 || !NormalContact::inContact(g)) continue;
+    PairVector pairRates;
+    pairRates << e.rates.segment<3>(3 * g.i), e.rates.segment<3>(3 * g.j);
+    const Real vt = friction_->slidingVelocity(g).apply(pairRates, e.shearRate);
+    e.slidingVelocity[k] = vt;
+    Real rate = vt;
+    if (friction_->finiteFriction()) {
+      const Real cone = friction_->coneRate(g, contact_->stiffness()).apply(pairRates, e.shearRate);
+      e.coneRate[k] = cone;
+      rate = TangentialSpring::springRate(modes_[slot], y[layout_.spring(slot)], vt, cone);
+    }
+    e.rates(layout_.spring(slot)) = rate;
+  }
+}
+
+void StressControlledModel::rhs(Real, const Real* y, Real* ydot) {
+  const Evaluation& e = evaluate(y);
+  std::copy(e.rates.data(), e.rates.data() + layout_.size(), ydot);
+}
+
+bool StressControlledModel::newtonSetup(Real, const Real* y, Real gamma, bool jacobianOk) {
+  bool fresh = false;
+  if (!jacobianOk || !newton_->hasLinearisation() || newton_->patternVersion() != patternVersion_) {
+    newton_->linearise(*this, evaluate(y), patternVersion_);
+    fresh = true;
+  }
+  newton_->factorize(gamma);
+  return fresh;
+}
+
+void StressControlledModel::newtonSolve(Real* b) { newton_->solve(b); }
+
+void StressControlledModel::errorWeights(const Real* y, Real rtol, Real* w) const {
+  // Positions and angles are measured in units of the radius, not of the box coordinate, so the
+  // relative part scales with a = 1 (numerics.md "Tolerances").
+  for (Index i = 0; i < layout_.particles; ++i) {
+    w[layout_.x(i)] = w[layout_.y(i)] = 1 / (rtol + tolerances_.position);
+    w[layout_.angle(i)] = 1 / (rtol + tolerances_.angle);
+  }
+  for (Index s = 0; s < layout_.springCapacity; ++s) {
+    const Real v = y[layout_.spring(s)];
+    w[layout_.spring(s)] = 1 / (rtol * std::abs(v) + tolerances_.spring);
+  }
+  w[layout_.strain()] = 1 / (rtol * std::max<Real>(1, std::abs(y[layout_.strain()])) + tolerances_.strain);
+}
+
+Index StressControlledModel::numRoots() const {
+  const bool springRoots = friction_ && friction_->finiteFriction();
+  return RootIndex::firstSpring + (springRoots ? 2 * layout_.springCapacity : 0);
+}
+
+std::vector<int> StressControlledModel::rootDirections() const {
+  std::vector<int> d(numRoots(), -1);
+  d[RootIndex::strainLimit] = +1;
+  return d;
+}
+
+void StressControlledModel::roots(Real, const Real* y, Real* g) {
+  const Evaluation& e = evaluate(y);
+  // Jammed when both max|V| < v_th and |gdot| < gdot_th: the larger of the two log-ratios falls
+  // through zero (continuous, and log-scaled because both decay exponentially near jamming).
+  auto logRatio = [](Real v, Real threshold) { return std::log(std::max(v, Real(1e-300)) / threshold); };
+  g[RootIndex::jammed] = std::max(logRatio(e.maxNonaffineVelocity, roots_.velocityThreshold),
+                                  logRatio(std::abs(e.shearRate), roots_.rateThreshold));
+  g[RootIndex::strainLimit] = std::abs(e.strain - roots_.stageStartStrain) - roots_.maxStageStrain;
+  if (numRoots() == RootIndex::firstSpring) return;
+  // Stick/slip switches (model.md §4). Inactive functions sit at -1 so that a slot changing owner
+  // or mode never produces a sign change; a sticking spring's g = mu k_n (-h) - k_t |s| is
+  // continuous through contact onset.
+  std::fill(g + RootIndex::firstSpring, g + numRoots(), -1.0);
+  const Real mu = friction_->parameters().friction, kt = friction_->parameters().stiffness;
+  const auto& slotOf = slots_.slotOf();
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const Index slot = slotOf[k];
+    if (slot < 0) continue;
+    const Real s = y[layout_.spring(slot)];
+    if (modes_[slot] == SpringMode::Stick) {
+      g[RootIndex::firstSpring + 2 * slot] = mu * contact_->stiffness() * (-e.pairs[k].gap) - kt * std::abs(s);
+    } else if (NormalContact::inContact(e.pairs[k])) {
+      const Real sign = s >= 0 ? 1 : -1;
+      g[RootIndex::firstSpring + 2 * slot + 1] = sign * e.slidingVelocity[k] - e.coneRate[k];
+    }
+  }
+}
+
+bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std::vector<Real>& y) {
+  if (numRoots() == RootIndex::firstSpring) return false;
+  const Evaluation e = evaluate(y.data());
+  const Real mu = friction_->parameters().friction, kt = friction_->parameters().stiffness;
+  bool changed = false;
+  const auto& slotOf = slots_.slotOf();
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const Index slot = slotOf[k];
+    if (slot < 0) continue;
+    if (found[RootIndex::firstSpring + 2 * slot] != 0 && modes_[slot] == SpringMode::Stick) {
+      modes_[slot] = SpringMode::Slide;
+      // Put the spring exactly on the cone |k_t s| = mu F_n.
+      Real& s = y[layout_.spring(slot)];
+      s = (s >= 0 ? 1 : -1) * mu * contact_->normalForce(e.pairs[k]) / kt;
+      changed = true;
+    } else if (found[RootIndex::firstSpring + 2 * slot + 1] != 0 && modes_[slot] == SpringMode::Slide) {
+      modes_[slot] = SpringMode::Stick;
+      changed = true;
+    }
+  }
+  if (changed) invalidate();
+  return changed;
+}
+
+integrate::StepRequest StressControlledModel::afterStep(Real, const Real* y) {
+  integrate::StepRequest request;
+  const Evaluation& e = evaluate(y);
+  if (friction_ && friction_->finiteFriction()) {
+    // A sliding contact that opened sticks again when it re-forms.
+    const auto& slotOf = slots_.slotOf();
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      const Index slot = slotOf[k];
+      if (slot >= 0 && modes_[slot] == SpringMode::Slide && !NormalContact::inContact(e.pairs[k])) {
+        modes_[slot] = SpringMode::Stick;
+        request.restart = true;
+      }
+    }
+  }
+  // Bound the step so that no pair separation changes by more than a quarter of the skin in one step.
+  const Real speed = 2 * e.maxNonaffineVelocity + pairList_->maxListDistance() * std::abs(e.shearRate);
+  if (speed > 0) request.maxStep = 0.25 * pairList_->skin() / speed;
+  if (pairList_->skinUsed(e.position, e.strain) > 0.5) {
+    const std::vector<Vec2> positions = e.position;
+    rebuildPairList(positions, y[layout_.strain()]);
+    // Slots freed by the rebuild forget their mode.
+    for (Index s = 0; s < layout_.springCapacity; ++s)
+      if (slots_.owner(s).i < 0 && !modes_.empty()) modes_[s] = SpringMode::Stick;
+  }
+  return request;
+}
+
+long StressControlledModel::factorizations() const { return rhsFactorizations_ + newton_->factorizations(); }
+
+}  // namespace shearjam
