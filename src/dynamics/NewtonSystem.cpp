@@ -91,9 +91,22 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
           const bool cone = friction->finiteFriction() &&
                             TangentialSpring::coneBranchActive(mode, s, e.slidingVelocity[k], e.coneRate[k]);
           row.row = cone ? friction->coneRate(g, contact->stiffness()) : friction->slidingVelocity(g);
+          // Relative velocity of the pair w = dr/dt; v_t = t.w - ..., cone rate = c n.w, with
+          // dt/dr = -n t^T / r and dn/dr = t t^T / r.
+          const Real wx = e.rates(L.x(g.j)) - e.rates(L.x(g.i)) - g.image * boxHeight_ * e.shearRate;
+          const Real wy = e.rates(L.y(g.j)) - e.rates(L.y(g.i));
+          const Eigen::RowVector2d tT(g.t.x, g.t.y);
+          if (cone) {
+            const Real c = -friction->parameters().friction * contact->stiffness() / friction->parameters().stiffness;
+            row.geometric = c * (g.t.x * wx + g.t.y * wy) / g.distance * tT;
+          } else {
+            row.geometric = -(g.n.x * wx + g.n.y * wy) / g.distance * tT;
+          }
+          row.image = g.image;
           if (cone && s < 0) {
             row.row.onParticles = -row.row.onParticles;
             row.row.onStrain = -row.row.onStrain;
+            row.geometric = -row.geometric;
           }
         }
       }
@@ -133,12 +146,18 @@ void NewtonSystem::emitEntries(Real gamma, Emit&& emit) const {
     for (int a = 0; a < 2; ++a)
       for (int r = 0; r < 3; ++r)
         emit(np + s, cols[a] + r, row.followsVelocity ? -row.row.onParticles(3 * a + r) : 0.0);
+    // -gamma Q, Q = (dP/dr) dy/dt acting through r_ij = x_j - x_i (- m gamma L_y x_hat).
+    for (int q = 0; q < 2; ++q) {
+      emit(np + s, cols[1] + q, -gamma * row.geometric(q));
+      emit(np + s, cols[0] + q, gamma * row.geometric(q));
+    }
   }
   // Dense strain column and row (the stress coupling).
   for (Index r = 0; r < np; ++r) emit(r, strainCol, -(gamma * forceByStrain_(r) + c_(r)));
   for (Index s = 0; s < springs_; ++s) {
     const SpringRow& row = springRows_[s];
-    emit(np + s, strainCol, row.followsVelocity ? -row.row.onStrain : 0.0);
+    const Real geometric = gamma * row.image * boxHeight_ * row.geometric(0);
+    emit(np + s, strainCol, row.followsVelocity ? -row.row.onStrain + geometric : 0.0);
   }
   for (Index col = 0; col < strainCol; ++col) emit(strainCol, col, -gamma * gradient_(col));
   emit(strainCol, strainCol, 1 - gamma * gradient_(strainCol));

@@ -6,7 +6,8 @@
 // ds/dt = P dy/dt (P: the sparse rows of the spring laws) and dgamma/dt = gdot, the system
 // (I - gamma J) d = b is multiplied through by R on the particle rows, the spring rows are replaced
 // by the exact relation d_s - P d = b_s - P b, and gdot's dependence on the state is kept as a
-// bordered (dense) last row and column. Neglected: dR/dy, d(R_FE)/dy, dsigma_P/dy, dP/dy.
+// bordered (dense) last row and column. Neglected: dR/dy, d(R_FE)/dy, dsigma_P/dy. The spring
+// rows also carry the geometric part (dP/dy) dy/dt, which is sparse.
 //
 //   [ R - g gdot R D - g K_p   -g K_s        -(g K_gamma + c) ] [d_p]   [R b_p - c b_gamma           ]
 //   [ -P_p                      I (+g/tau)   -P_gamma         ] [d_s] = [b_s - P_p b_p - P_gamma b_g]
@@ -53,6 +54,10 @@ class NewtonSystem {
     int i = -1, j = -1;
     bool followsVelocity = false;  // in contact: ds/dt = row . rates; otherwise relaxing
     RateRow row;
+    // d(ds/dt)/d(r_ij) at fixed rates: the turning of t (or n) with the pair, times the relative
+    // velocity. Cheap and sparse, so kept (it matters while the suspension flows).
+    Eigen::RowVector2d geometric = Eigen::RowVector2d::Zero();
+    int image = 0;
   };
   template <class Emit>
   void emitEntries(Real gamma, Emit&& emit) const;

@@ -1,0 +1,29 @@
+#pragma once
+// Options for CvodeIntegrator. Defaults follow CVODE's own where CVODE has one; maxSteps does not:
+// CVODE's default of 500 steps per call is far too low for this model (numerics.md, "Tolerances").
+#include "shearjam/core/Types.hpp"
+
+namespace shearjam::integrate {
+
+struct IntegratorSettings {
+  // Relative tolerance; handed to OdeSystem::errorWeights, which owns the absolute part.
+  Real rtol = 1e-6;
+  // BDF order limit (1..5). Order 2 is as cheap as 5 at rtol >= 1e-5 and more robust on the
+  // non-smooth model; order 5 wins at tight tolerances (numerics.md, "Tolerances").
+  int maxOrder = 5;
+  // Step size bound for the whole run (0: none). OdeSystem::afterStep may tighten it per step.
+  Real maxStep = 0;
+  // Lower step size bound (0: none).
+  Real minStep = 0;
+  // Internal steps allowed per CVODE call (<= 0: no limit).
+  long maxSteps = 1'000'000;
+  // First step after initialize()/restart() (0: CVODE estimates it).
+  Real initialStep = 0;
+  // Newton iterations per nonlinear solve (CVODE's default 3).
+  int maxNonlinearIterations = 3;
+  // Nonlinear-solver failures and error-test failures allowed within one step (CVODE's defaults).
+  int maxConvergenceFailures = 10;
+  int maxErrorTestFailures = 7;
+};
+
+}  // namespace shearjam::integrate

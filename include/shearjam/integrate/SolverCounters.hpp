@@ -1,0 +1,35 @@
+#pragma once
+// Work counters of one integration, accumulated across CVodeReInit (which zeroes CVODE's own
+// counters, numerics.md "Friction and switches") and across re-creation of the CVODE memory.
+namespace shearjam::integrate {
+
+struct SolverCounters {
+  long steps = 0;                 // accepted internal steps
+  long rhs_evals = 0;             // calls of OdeSystem::rhs (counted in the callback: exact)
+  long linear_setups = 0;         // Newton matrix setups (calls of OdeSystem::newtonSetup)
+  long nonlinear_iterations = 0;  // Newton iterations
+  long nonlinear_failures = 0;    // Newton convergence failures
+  long error_test_failures = 0;   // local error test failures
+  long root_evals = 0;            // calls of OdeSystem::roots (counted in the callback)
+  long restarts = 0;              // CVodeReInit calls (restart(), or StepRequest::restart)
+  long jacobian_evals = 0;        // newtonSetup calls that reported fresh Jacobian data (jcur)
+  long linear_solves = 0;         // calls of OdeSystem::newtonSolve
+
+  SolverCounters& operator+=(const SolverCounters& o) {
+    steps += o.steps;
+    rhs_evals += o.rhs_evals;
+    linear_setups += o.linear_setups;
+    nonlinear_iterations += o.nonlinear_iterations;
+    nonlinear_failures += o.nonlinear_failures;
+    error_test_failures += o.error_test_failures;
+    root_evals += o.root_evals;
+    restarts += o.restarts;
+    jacobian_evals += o.jacobian_evals;
+    linear_solves += o.linear_solves;
+    return *this;
+  }
+  friend SolverCounters operator+(SolverCounters a, const SolverCounters& b) { return a += b; }
+  bool operator==(const SolverCounters&) const = default;
+};
+
+}  // namespace shearjam::integrate

@@ -1,0 +1,23 @@
+#pragma once
+// The stress programme (model.md §7): a sequence of imposed shear stresses, each held until the
+// suspension jams or the stage's strain reaches its limit.
+#include <vector>
+
+#include "shearjam/core/Types.hpp"
+
+namespace shearjam {
+
+struct StagePlan {
+  std::vector<Real> stresses{1, -1, 0};  // sigma_xy of each stage, in sigma0
+  Real maxStageStrain = 5;               // gamma_max
+  Real maxStageTime = 1e7;               // safety stop for a stage that neither jams nor strains
+  Real velocityThreshold = 1e-3;         // jammed: max_i |V_i| below this (a gdot0) ...
+  Real rateThreshold = 1e-8;             // ... and |gdot| below this (gdot0)
+  Real sampleStrain = 0.01;              // a time-series row at least every this much strain
+  int sampleSteps = 20;                  // ... or every this many steps (log-spaced near jamming)
+};
+
+// How a stage ended.
+enum class StageEnd { Jammed, StrainLimit, TimeLimit };
+
+}  // namespace shearjam

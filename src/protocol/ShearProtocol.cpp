@@ -1,0 +1,139 @@
+#include "shearjam/protocol/ShearProtocol.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shearjam/integrate/CvodeIntegrator.hpp"
+
+namespace shearjam {
+
+ShearProtocol::ShearProtocol(StressControlledModel& model, integrate::IntegratorSettings settings, StagePlan plan)
+    : model_(model), settings_(settings), plan_(std::move(plan)) {}
+
+Sample ShearProtocol::sampleAt(const Real* y, Real t) {
+  const Evaluation& e = model_.evaluate(y);
+  return makeSample(model_, e, t, position_.stage, e.strain - position_.stageStartStrain);
+}
+
+ProtocolResult ShearProtocol::run(std::vector<Real> y0) {
+  ProtocolPosition start;
+  start.state = std::move(y0);
+  start.stageStartStrain = start.state[model_.layout().strain()];
+  return resume(start, {});
+}
+
+ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<StageResult> done) {
+  position_ = from;
+  integrate::CvodeIntegrator integrator(model_, settings_);
+  ProtocolResult result;
+  result.stages = std::move(done);
+  bool fresh = true;
+  for (; position_.stage < static_cast<int>(plan_.stresses.size()); ++position_.stage) {
+    result.stages.push_back(runStage(integrator, fresh));
+    fresh = false;
+    position_.stageStartStrain = position_.state[model_.layout().strain()];
+    position_.stageStartTime = position_.time;
+    position_.Zmin = 1e300;
+  }
+  result.counters = integrator.counters();
+  result.factorizations = model_.factorizations();
+  result.pairListBuilds = model_.pairListBuilds();
+  result.finalState = position_.state;
+  result.finalTime = position_.time;
+  return result;
+}
+
+StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool fresh) {
+  const Real stress = plan_.stresses[position_.stage];
+  model_.setImposedStress(stress);
+  RootSettings& roots = model_.rootSettings();
+  roots.stageStartStrain = position_.stageStartStrain;
+  roots.maxStageStrain = plan_.maxStageStrain;
+  roots.velocityThreshold = plan_.velocityThreshold;
+  roots.rateThreshold = plan_.rateThreshold;
+  // A stress change is a discontinuity of the right-hand side: start CVODE afresh at this point.
+  if (fresh)
+    integrator.initialize(position_.time, position_.state.data());
+  else
+    integrator.restart(position_.time, position_.state.data());
+
+  auto isJammed = [&](const Evaluation& e) {
+    return e.maxNonaffineVelocity < plan_.velocityThreshold && std::abs(e.shearRate) < plan_.rateThreshold;
+  };
+  const Index strainIndex = model_.layout().strain();
+  StageResult r;
+  r.stress = stress;
+  {
+    const Sample first = sampleAt(position_.state.data(), position_.time);
+    position_.Zmin = std::min(position_.Zmin, first.count.Z);
+    for (auto* o : observers_) o->onSample(first);
+  }
+  Real lastSampleStrain = 0;
+  int stepsSinceSample = 0;
+  const Real tStop = position_.stageStartTime + plan_.maxStageTime;
+  bool ended = false;
+  while (!ended) {
+    const integrate::CvodeIntegrator::StepResult step = integrator.step(tStop);
+    ++r.steps;
+    position_.time = step.t;
+    position_.state.assign(integrator.state(), integrator.state() + model_.size());
+    const Evaluation& e = model_.evaluate(position_.state.data());
+    const Real stageStrain = e.strain - position_.stageStartStrain;
+    for (auto* o : observers_) o->onStep(position_.stage, step.t, stageStrain, e.shearRate, r.steps);
+
+    if (step.status == integrate::CvodeIntegrator::StepStatus::Root) {
+      const auto& found = step.rootsFound;
+      if (found[RootIndex::jammed] != 0) {
+        r.end = StageEnd::Jammed;
+        ended = true;
+      } else if (found[RootIndex::strainLimit] != 0) {
+        r.end = StageEnd::StrainLimit;
+        ended = true;
+      } else {
+        std::vector<Real> edited = position_.state;
+        if (model_.applySpringRoots(found, edited)) {
+          position_.state = edited;
+          integrator.restart(step.t, edited.data());
+        }
+      }
+    } else if (step.status == integrate::CvodeIntegrator::StepStatus::StopTime) {
+      r.end = StageEnd::TimeLimit;
+      ended = true;
+    }
+    // A stage that starts in (or slips into) a jammed state without a sign change of the root.
+    if (!ended && isJammed(model_.evaluate(position_.state.data()))) {
+      r.end = StageEnd::Jammed;
+      ended = true;
+    }
+    if (!ended && model_.needsResize()) {
+      position_.state = model_.resizeState(position_.state);
+      integrator.initialize(position_.time, position_.state.data());
+    }
+    const Sample s = sampleAt(position_.state.data(), position_.time);
+    position_.Zmin = std::min(position_.Zmin, s.count.Z);
+    const Real strainNow = position_.state[strainIndex] - position_.stageStartStrain;
+    if (ended || std::abs(strainNow - lastSampleStrain) >= plan_.sampleStrain || ++stepsSinceSample >= plan_.sampleSteps) {
+      if (!ended) for (auto* o : observers_) o->onSample(s);
+      lastSampleStrain = strainNow;
+      stepsSinceSample = 0;
+    }
+    if (ended) {
+      r.strain = strainNow;
+      r.time = position_.time;
+      r.duration = position_.time - position_.stageStartTime;
+      r.Z = s.count.Z;
+      r.Zmin = position_.Zmin;
+      const Real P = s.stress.pressure();
+      r.sigmaXYoverP = P != 0 ? s.stress.total.xy / P : 0;
+      r.rattlers = s.count.rattlers;
+      r.maxOverlap = s.maxOverlap;
+      for (auto* o : observers_) {
+        o->onSample(s);
+        o->onStageEnd(s, r);
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace shearjam
