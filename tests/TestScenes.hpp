@@ -38,3 +38,57 @@ inline Scene withAllEffects(Scene s, Real mu = std::numeric_limits<Real>::infini
 }
 
 }  // namespace shearjam::testing
+
+// --- Appended for the physics, geometry and stress tests (test_physics_*, test_geometry_*,
+// test_stress_*): a cheap partial relaxation and a bare pair geometry.
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+namespace shearjam::testing {
+
+// Steepest descent on the harmonic overlap energy at the given strain (O(N^2) per sweep: for the
+// small test systems only), until the largest overlap is below maxOverlap or the sweeps run out.
+// Leaves a dense configuration with many small overlaps: contacts and near-contact lubrication, but
+// no huge forces.
+inline std::vector<Vec2> partiallyRelaxed(const Scene& scene, std::vector<Vec2> x, Real maxOverlap,
+                                          int maxSweeps = 2000, Real strain = 0) {
+  const LeesEdwardsBox box(scene.lx, scene.ly);
+  const std::size_t n = x.size();
+  std::vector<Vec2> step(n);
+  for (int sweep = 0; sweep < maxSweeps; ++sweep) {
+    std::fill(step.begin(), step.end(), Vec2{});
+    Real worst = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const Vec2 r = box.separation(x[i], x[j], strain).r;
+        const Real d = scene.radius[i] + scene.radius[j] - norm(r);
+        if (d <= 0) continue;
+        worst = std::max(worst, d);
+        const Vec2 u = r / std::max(norm(r), Real(1e-12));
+        step[i] -= 0.25 * d * u;
+        step[j] += 0.25 * d * u;
+      }
+    if (worst < maxOverlap) break;
+    for (std::size_t i = 0; i < n; ++i) x[i] += step[i];
+  }
+  return x;
+}
+
+// Geometry of a pair (i = 0, j = 1, image 0) with separation r_ij = r, built like makePairGeometry.
+inline PairGeometry pairWithSeparation(Vec2 r, Real ai, Real aj) {
+  PairGeometry g;
+  g.i = 0;
+  g.j = 1;
+  g.r = r;
+  g.distance = norm(r);
+  g.n = r / g.distance;
+  g.t = perp(g.n);
+  g.ai = ai;
+  g.aj = aj;
+  g.gap = g.distance - ai - aj;
+  g.reducedGap = g.gap / (0.5 * (ai + aj));
+  return g;
+}
+
+}  // namespace shearjam::testing

@@ -42,6 +42,8 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
       b.i = g.i;
       b.j = g.j;
       b.image = g.image;
+      b.ai = g.ai;
+      b.aj = g.aj;
       b.slot = friction ? slotOf[k] : -1;
       const bool touching = NormalContact::inContact(g);
       Vec2 F = contact->forceOnI(g);
@@ -49,7 +51,10 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
         b.forceJacobian = contact->forceJacobian(g);
         if (b.slot >= 0) {
           const Real s = e.state[L.spring(b.slot)];
-          b.forceJacobian += friction->forceJacobian(g, s);
+          const Eigen::Matrix2d Js = friction->forceJacobian(g, s);
+          b.forceJacobian += Js;
+          // T_a = a_a k_t s e(d): dT_a/dr = a_a t^T J_spring (t^T J_spring picks the ramp term).
+          b.torqueJacobian = Eigen::RowVector2d(g.t.x, g.t.y) * Js;
           b.forceBySpring = friction->forceDerivative(g);
           const PairVector fs = friction->force(g, s);
           F += Vec2{fs(0), fs(1)};
@@ -60,7 +65,8 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
         dW += 0.5 * (g.r.x * J.row(1) + g.r.y * J.row(0));
         const Eigen::RowVector2d dVF =
             (Eigen::Vector2d(Vh(3 * g.i), Vh(3 * g.i + 1)) - Eigen::Vector2d(Vh(3 * g.j), Vh(3 * g.j + 1)))
-                .transpose() * J;
+                .transpose() * J +
+            (Vh(3 * g.i + 2) * g.ai + Vh(3 * g.j + 2) * g.aj) * b.torqueJacobian;
         const Eigen::RowVector2d dr = -(dW - dVF) / (area * e.unitRateStressXY);
         gradient_(L.x(g.j)) += dr(0);
         gradient_(L.y(g.j)) += dr(1);
@@ -78,6 +84,8 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
         const Eigen::Vector2d dFi = -g.image * boxHeight_ * J.col(0);
         forceByStrain_.segment<2>(3 * g.i) += dFi;
         forceByStrain_.segment<2>(3 * g.j) -= dFi;
+        forceByStrain_(3 * g.i + 2) += -g.image * boxHeight_ * g.ai * b.torqueJacobian(0);
+        forceByStrain_(3 * g.j + 2) += -g.image * boxHeight_ * g.aj * b.torqueJacobian(0);
       }
       contacts_.push_back(b);
       if (b.slot >= 0) {
@@ -133,6 +141,12 @@ void NewtonSystem::emitEntries(Real gamma, Emit&& emit) const {
         for (int r = 0; r < 2; ++r)
           for (int q = 0; q < 2; ++q)
             emit(rows[a] + r, rows[c] + q, -gamma * sign[a][c] * b.forceJacobian(r, q));
+    // Torque rows (the engagement ramp): dT_a/dx_j = a_a tJ = -dT_a/dx_i for both a.
+    const Real radius[2] = {b.ai, b.aj}, colSign[2] = {-1, 1};
+    for (int a = 0; a < 2; ++a)
+      for (int c = 0; c < 2; ++c)
+        for (int q = 0; q < 2; ++q)
+          emit(rows[a] + 2, rows[c] + q, -gamma * colSign[c] * radius[a] * b.torqueJacobian(q));
     if (b.slot >= 0)
       for (int a = 0; a < 2; ++a)
         for (int r = 0; r < 3; ++r) emit(rows[a] + r, np + b.slot, -gamma * b.forceBySpring(3 * a + r));

@@ -10,10 +10,16 @@ TangentialSpring::TangentialSpring(TangentialSpringParameters p, Real boxHeight)
   if (!(p_.stiffness > 0)) throw InputError("friction: tangential stiffness must be positive");
   if (!(p_.friction > 0)) throw InputError("friction: mu must be positive (mu = 0 means no springs)");
   if (!(p_.relaxationTime > 0)) throw InputError("friction: relaxation time must be positive");
+  if (!(p_.engagementOverlap >= 0)) throw InputError("friction: engagement overlap must be >= 0");
+}
+
+Real TangentialSpring::engagement(const PairGeometry& g) const {
+  if (p_.engagementOverlap <= 0 || finiteFriction()) return 1;
+  return std::clamp(-g.gap / p_.engagementOverlap, Real(0), Real(1));
 }
 
 PairVector TangentialSpring::force(const PairGeometry& g, Real s) const {
-  const Real f = p_.stiffness * s;
+  const Real f = p_.stiffness * s * engagement(g);
   PairVector out;
   out << f * g.t.x, f * g.t.y, g.ai * f, -f * g.t.x, -f * g.t.y, g.aj * f;
   return out;
@@ -21,7 +27,10 @@ PairVector TangentialSpring::force(const PairGeometry& g, Real s) const {
 
 Eigen::Matrix2d TangentialSpring::forceJacobian(const PairGeometry& g, Real s) const {
   const Eigen::Vector2d n(g.n.x, g.n.y), t(g.t.x, g.t.y);
-  return -(p_.stiffness * s / g.distance) * n * t.transpose();
+  const Real e = engagement(g);
+  Eigen::Matrix2d J = -(p_.stiffness * s * e / g.distance) * n * t.transpose();
+  if (e > 0 && e < 1) J -= (p_.stiffness * s / p_.engagementOverlap) * t * n.transpose();
+  return J;
 }
 
 PairVector TangentialSpring::forceDerivative(const PairGeometry& g) const { return force(g, 1.0); }

@@ -14,6 +14,12 @@ struct TangentialSpringParameters {
   Real stiffness = 50;                                    // k_t in F0/a
   Real friction = std::numeric_limits<Real>::infinity();  // mu; infinity: never slides
   Real relaxationTime = 1e-3;                             // tau_r: out of contact ds/dt = -s / tau_r
+  // The spring force engages linearly over this overlap: F_t = k_t s min(1, d / d_e). Our choice,
+  // not in the references: with mu = infinity the spring force would otherwise jump to zero when a
+  // loaded contact opens, a discontinuity of the right-hand side at every contact break (measured:
+  // ten times more Newton failures). With finite mu the Coulomb cap already makes it continuous,
+  // and the ramp is not applied. 0 switches the ramp off.
+  Real engagementOverlap = 0;
 };
 
 // Whether a contact spring follows the surfaces (stick) or rides the Coulomb cone (slide).
@@ -36,9 +42,12 @@ class TangentialSpring {
   const TangentialSpringParameters& parameters() const { return p_; }
   bool finiteFriction() const { return p_.friction < std::numeric_limits<Real>::infinity(); }
 
+  // min(1, d / d_e) for the overlap d of a contact.
+  Real engagement(const PairGeometry& g) const;
   // (F_i, T_i, F_j, T_j) for spring value s.
   PairVector force(const PairGeometry& g, Real s) const;
-  // d(force on i)/d(r_ij) at fixed s: -(k_t s / r) n t^T (from dt/dr = -n t^T / r).
+  // d(force on i)/d(r_ij) at fixed s: -(k_t s e / r) n t^T (from dt/dr = -n t^T / r), plus the
+  // engagement ramp's k_t s t (de/dd)(dd/dr) with dd/dr = -n^T.
   Eigen::Matrix2d forceJacobian(const PairGeometry& g, Real s) const;
   // d(F_i, T_i, F_j, T_j)/ds.
   PairVector forceDerivative(const PairGeometry& g) const;

@@ -1,0 +1,27 @@
+#pragma once
+// Progress on stderr: stage, strain, shear rate, steps, wall time and an estimate of the time to
+// the stage's strain limit. Redrawn in place on a terminal, one line every few seconds otherwise.
+#include <chrono>
+
+#include "shearjam/protocol/ShearProtocol.hpp"
+
+namespace shearjam::app {
+
+class ProgressReporter final : public ProtocolObserver {
+ public:
+  ProgressReporter(Real maxStageStrain, int stages);
+  ~ProgressReporter() override;
+
+  void onStep(int stage, Real time, Real stageStrain, Real shearRate, long steps) override;
+  void onStageEnd(const Sample& s, const StageResult& r) override;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Real maxStageStrain_;
+  int stages_;
+  bool terminal_;
+  bool lineOpen_ = false;
+  Clock::time_point start_, stageStart_, lastPrint_;
+};
+
+}  // namespace shearjam::app

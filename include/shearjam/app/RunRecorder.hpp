@@ -1,0 +1,37 @@
+#pragma once
+// Writes a run's results into its output folder as they happen: timeseries.tsv, snapshots in
+// extended XYZ with a contacts file each, and summary.json at the end. Every file is written
+// atomically (temporary, then rename), so a finished result is never lost or half written.
+#include <filesystem>
+#include <vector>
+
+#include "shearjam/io/TsvTable.hpp"
+#include "shearjam/protocol/ShearProtocol.hpp"
+
+namespace shearjam::app {
+
+class RunRecorder final : public ProtocolObserver {
+ public:
+  RunRecorder(std::filesystem::path dir, const StressControlledModel& model, Real snapshotStrain);
+
+  void onSample(const Sample& s) override;
+  void onStageEnd(const Sample& s, const StageResult& r) override;
+
+  // Rewrite timeseries.tsv (called at stage ends, checkpoints and the end of the run).
+  void flush() const;
+  static const std::vector<std::string>& timeSeriesColumns();
+  const io::TsvTable& table() const { return table_; }
+  void restoreTable(io::TsvTable t) { table_ = std::move(t); }
+
+ private:
+  void writeSnapshot(const Sample& s, const std::string& label);
+
+  std::filesystem::path dir_;
+  const StressControlledModel& model_;
+  Real snapshotStrain_;
+  Real nextSnapshotStrain_;
+  int snapshots_ = 0;
+  io::TsvTable table_;
+};
+
+}  // namespace shearjam::app

@@ -1,0 +1,39 @@
+#pragma once
+// Everything a run needs, built from a validated case: the scene, the initial configuration, the
+// integrator settings and the stress programme. No work is done before this succeeds.
+#include <vector>
+
+#include "shearjam/dynamics/Scene.hpp"
+#include "shearjam/integrate/IntegratorSettings.hpp"
+#include "shearjam/io/Case.hpp"
+#include "shearjam/protocol/StagePlan.hpp"
+
+namespace shearjam::app {
+
+struct InitialConfiguration {
+  std::vector<Vec2> position;
+  std::vector<Real> angle;
+  Real strain = 0;
+  Real maxOverlap = 0;  // after the relaxation
+};
+
+struct OutputSettings {
+  Real snapshotStrain = 0;
+  Real checkpointSeconds = 300;
+};
+
+struct RunSetup {
+  Scene scene;
+  InitialConfiguration initial;
+  integrate::IntegratorSettings integrator;
+  Real positionTolerance = 0;  // 0: the model's default
+  StagePlan plan;
+  OutputSettings output;
+};
+
+// The scene and the settings (cheap; no configuration yet).
+RunSetup setupFromCase(const io::Case& c);
+// The initial configuration: the case's configuration file, or a relaxed random packing.
+InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene);
+
+}  // namespace shearjam::app

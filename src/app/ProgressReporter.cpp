@@ -1,0 +1,50 @@
+#include "shearjam/app/ProgressReporter.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace shearjam::app {
+
+ProgressReporter::ProgressReporter(Real maxStageStrain, int stages)
+    : maxStageStrain_(maxStageStrain),
+      stages_(stages),
+      terminal_(isatty(STDERR_FILENO) != 0),
+      start_(Clock::now()),
+      stageStart_(start_),
+      lastPrint_(start_) {}
+
+ProgressReporter::~ProgressReporter() {
+  if (lineOpen_) std::fputc('\n', stderr);
+}
+
+void ProgressReporter::onStep(int stage, Real, Real stageStrain, Real shearRate, long steps) {
+  const auto now = Clock::now();
+  const double sinceLast = std::chrono::duration<double>(now - lastPrint_).count();
+  if (sinceLast < (terminal_ ? 0.25 : 5.0)) return;
+  lastPrint_ = now;
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  const double stageWall = std::chrono::duration<double>(now - stageStart_).count();
+  // Time to the strain limit at the stage's average strain rate so far (an upper bound when the
+  // suspension is jamming: it then stops well before the limit).
+  const double done = std::abs(stageStrain) / maxStageStrain_;
+  char eta[32] = "?";
+  if (done > 1e-6) std::snprintf(eta, sizeof eta, "%.0fs", stageWall * (1 - done) / done);
+  std::fprintf(stderr, "%sstage %d/%d  strain %+.5f  shear rate %9.3e  steps %7ld  wall %6.0fs  to strain limit <= %s%s",
+               terminal_ ? "\r" : "", stage + 1, stages_, stageStrain, shearRate, steps, wall, eta,
+               terminal_ ? "   " : "\n");
+  lineOpen_ = terminal_;
+  std::fflush(stderr);
+}
+
+void ProgressReporter::onStageEnd(const Sample&, const StageResult& r) {
+  if (lineOpen_) std::fputc('\n', stderr);
+  lineOpen_ = false;
+  const char* how = r.jammed() ? "jammed" : (r.end == StageEnd::StrainLimit ? "reached the strain limit" : "reached the time limit");
+  std::fprintf(stderr, "stage with stress %+g %s: strain %+.6f, Z %.3f (min %.3f), sigma_xy/P %.3f, %ld steps\n",
+               r.stress, how, r.strain, r.Z, r.Zmin, r.sigmaXYoverP, r.steps);
+  stageStart_ = Clock::now();
+}
+
+}  // namespace shearjam::app

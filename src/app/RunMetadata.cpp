@@ -1,0 +1,38 @@
+#include "shearjam/app/RunMetadata.hpp"
+
+#include <SuiteSparse_config.h>
+#include <sundials/sundials_config.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <Eigen/Core>
+#include <boost/version.hpp>
+
+namespace shearjam::app {
+
+io::JsonValue versionsJson() {
+  io::JsonValue v = io::JsonValue::object();
+  v.set("shearjam", SHEARJAM_VERSION);
+  v.set("sundials", SUNDIALS_VERSION);
+  v.set("suitesparse", std::to_string(SUITESPARSE_MAIN_VERSION) + "." + std::to_string(SUITESPARSE_SUB_VERSION) +
+                           "." + std::to_string(SUITESPARSE_SUBSUB_VERSION));
+  v.set("eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                     std::to_string(EIGEN_MINOR_VERSION));
+  v.set("boost", std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + "." +
+                     std::to_string(BOOST_VERSION % 100));
+  return v;
+}
+
+std::string hostName() {
+  char buffer[256] = {};
+  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
+
+double peakRssMegabytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;  // Linux reports kilobytes
+}
+
+}  // namespace shearjam::app

@@ -1,0 +1,108 @@
+#include "shearjam/app/RunRecorder.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "shearjam/analysis/StressedNetwork.hpp"
+#include "shearjam/io/AtomicFile.hpp"
+#include "shearjam/io/ExtendedXyz.hpp"
+
+namespace shearjam::app {
+
+const std::vector<std::string>& RunRecorder::timeSeriesColumns() {
+  static const std::vector<std::string> names{
+      "time",           "strain",          "shear_rate",   "sigma_xy",         "pressure",
+      "stage",          "contacts",        "Z_nonrattler", "rattlers",         "max_overlap",
+      "max_nonaffine_velocity", "sigma_xx", "sigma_yy",    "contact_sigma_xy", "lubrication_sigma_xy",
+      "steps",          "factorizations"};
+  return names;
+}
+
+RunRecorder::RunRecorder(std::filesystem::path dir, const StressControlledModel& model, Real snapshotStrain)
+    : dir_(std::move(dir)),
+      model_(model),
+      snapshotStrain_(snapshotStrain),
+      nextSnapshotStrain_(snapshotStrain),
+      table_(timeSeriesColumns()) {
+  std::filesystem::create_directories(dir_ / "snapshots");
+}
+
+void RunRecorder::onSample(const Sample& s) {
+  const Evaluation& e = *s.evaluation;
+  table_.addRow({s.time, e.strain, e.shearRate, s.stress.total.xy, s.stress.pressure(),
+                 static_cast<double>(s.stage), static_cast<double>(s.contacts.size()), s.count.Z,
+                 static_cast<double>(s.count.rattlers), s.maxOverlap, e.maxNonaffineVelocity, s.stress.total.xx,
+                 s.stress.total.yy, s.stress.contact.xy, s.stress.lubrication.xy,
+                 static_cast<double>(s.counters.steps), static_cast<double>(s.factorizations)});
+  if (snapshotStrain_ > 0 && std::abs(e.strain) >= nextSnapshotStrain_) {
+    writeSnapshot(s, "strain");
+    nextSnapshotStrain_ += snapshotStrain_;
+  }
+}
+
+void RunRecorder::onStageEnd(const Sample& s, const StageResult& r) {
+  writeSnapshot(s, std::string("stage") + std::to_string(s.stage) + (r.jammed() ? "_jammed" : "_end"));
+  flush();
+}
+
+void RunRecorder::flush() const { io::writeFileAtomically(dir_ / "timeseries.tsv", table_.text()); }
+
+void RunRecorder::writeSnapshot(const Sample& s, const std::string& label) {
+  const Evaluation& e = *s.evaluation;
+  const std::size_t n = e.position.size();
+  std::vector<Real> pressure(n);
+  for (std::size_t i = 0; i < n; ++i) pressure[i] = s.stress.particlePressure(i);
+  const StressedNetwork net = findStressedNetwork(pressure, s.contacts, s.contactNormals);
+  std::vector<int> contactCount(n, 0);
+  for (const PairIndex& c : s.contacts) {
+    ++contactCount[c.i];
+    ++contactCount[c.j];
+  }
+  io::XyzFrame f;
+  f.Lx = model_.box().lx();
+  f.Ly = model_.box().ly();
+  f.strain = e.strain;
+  f.time = s.time;
+  f.extraHeader = {"Stage=" + std::to_string(s.stage)};
+  for (std::size_t i = 0; i < n; ++i) f.position.push_back(model_.box().wrap(e.position[i], e.strain));
+  io::XyzColumn radius{"radius", io::XyzColumn::Type::Real, 1, {}}, velocity{"velocity", io::XyzColumn::Type::Real, 2, {}},
+      stress{"stress", io::XyzColumn::Type::Real, 3, {}}, ppressure{"pressure", io::XyzColumn::Type::Real, 1, {}},
+      contacts{"contacts", io::XyzColumn::Type::Integer, 1, {}}, rattler{"rattler", io::XyzColumn::Type::Integer, 1, {}},
+      stressed{"stressed", io::XyzColumn::Type::Integer, 1, {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    radius.values.push_back(model_.scene().radius[i]);
+    // Full velocity in the primary cell: non-affine part plus the affine flow at the wrapped y.
+    velocity.values.push_back(e.velocity(3 * i) + e.shearRate * f.position[i].y);
+    velocity.values.push_back(e.velocity(3 * i + 1));
+    const SymTensor2& S = s.stress.perParticle[i];
+    stress.values.insert(stress.values.end(), {S.xx, S.xy, S.yy});
+    ppressure.values.push_back(pressure[i]);
+    contacts.values.push_back(contactCount[i]);
+    rattler.values.push_back(s.count.rattler[i] ? 1 : 0);
+    stressed.values.push_back(net.stressed[i] ? 1 : 0);
+  }
+  f.columns = {radius, velocity, stress, ppressure, contacts, rattler, stressed};
+  char name[64];
+  std::snprintf(name, sizeof name, "%04d_%s", snapshots_++, label.c_str());
+  io::writeFileAtomically(dir_ / "snapshots" / (std::string(name) + ".xyz"), io::formatXyz(f));
+
+  // Contacts (force network): pair, normal, normal and tangential force, rattler flag.
+  std::string text = "i\tj\tnx\tny\tnormal_force\ttangential_force\tremoved\n";
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    if (g.gap >= 0) continue;
+    const Real fn = model_.contact()->normalForce(g);
+    Real ft = 0;
+    if (const auto& fr = model_.friction()) ft = fr->force(g, model_.springValue(e.state.data(), k))(0) * g.t.x +
+                                                 fr->force(g, model_.springValue(e.state.data(), k))(1) * g.t.y;
+    char line[256];
+    std::snprintf(line, sizeof line, "%d\t%d\t%.10g\t%.10g\t%.10g\t%.10g\t%d\n", g.i, g.j, g.n.x, g.n.y, fn, ft,
+                  s.count.contactRemoved[c] ? 1 : 0);
+    text += line;
+    ++c;
+  }
+  io::writeFileAtomically(dir_ / "snapshots" / (std::string(name) + ".contacts.tsv"), text);
+}
+
+}  // namespace shearjam::app

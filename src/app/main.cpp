@@ -1,0 +1,54 @@
+// shearjam: stress-controlled simulations of dense non-Brownian suspensions. Dispatches to the
+// subcommands and turns errors into one clear line and an exit status.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "shearjam/app/Commands.hpp"
+#include "shearjam/core/Errors.hpp"
+
+namespace {
+
+const char* const kUsage =
+    "usage: shearjam <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run [CASE.ini] [--set section.key=value ...] [--out DIR] [--quiet] [--resume DIR]\n"
+    "                 run a case (without CASE.ini: the embedded default, the paper's reversal test)\n"
+    "  generate [CASE.ini] [--set ...] --out FILE\n"
+    "                 write the case's initial configuration to FILE\n"
+    "  analyse DIR    recompute the analysis of a finished run from its files\n"
+    "  case --schema  print every case-file key (--markdown: as docs/case-file.md)\n"
+    "  --version      print the version\n"
+    "  --help         this text; `shearjam <command> --help` for one command\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::printf("shearjam %s\n", SHEARJAM_VERSION);
+    return 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "run") return shearjam::app::runCommand(args);
+    if (command == "generate") return shearjam::app::generateCommand(args);
+    if (command == "analyse" || command == "analyze") return shearjam::app::analyseCommand(args);
+    if (command == "case") return shearjam::app::caseCommand(args);
+    std::fprintf(stderr, "shearjam: unknown command '%s'\n%s", command.c_str(), kUsage);
+    return 2;
+  } catch (const shearjam::InputError& e) {
+    std::fprintf(stderr, "shearjam: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shearjam: failed: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,41 @@
+#include "shearjam/io/TextFile.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "shearjam/core/Errors.hpp"
+
+namespace shearjam::io {
+
+std::string readTextFile(const std::filesystem::path& path, std::string_view what) {
+  const auto fail = [&](const std::string& why) {
+    return InputError(path.string() + ": cannot read the " + std::string(what) + ": " + why);
+  };
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw fail("no such file");
+  // An ifstream opens a directory without complaint and then reads nothing.
+  if (std::filesystem::is_directory(path, error)) throw fail("it is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fail(errno != 0 ? std::strerror(errno) : "cannot open it");
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw fail("read error");
+  return content.str();
+}
+
+std::vector<std::string_view> splitLines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back(line);
+    text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
+  }
+  return lines;
+}
+
+}  // namespace shearjam::io

@@ -1,0 +1,421 @@
+// Analytic derivatives against central finite differences (architecture.md: "every analytic
+// derivative has a finite-difference test"): the contact laws' Jacobians, the model's whole contact
+// force vector as a function of the state, the blocks of the assembled Newton matrix, and the
+// Newton solve against a finite-difference Jacobian of the right-hand side.
+//
+// Finite-difference steps and errors. Central differences with step h have truncation error
+// ~h^2 |f'''| / 6 and round-off ~eps |f| / h. The contact forces are ~k_n d ~ 1..10 with third
+// derivatives ~k_n / r^2 ~ 25, the Jacobians ~k_n = 100: with h = 1e-6 both errors are below 1e-9
+// relative, far inside the 1e-6 asked for, and no step crosses a contact onset as long as every
+// listed gap stays further than 1e-4 from zero (checked).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <functional>
+#include <ostream>
+#include <random>
+
+#include "TestScenes.hpp"
+#include "shearjam/dynamics/NewtonSystem.hpp"
+#include "shearjam/dynamics/StressControlledModel.hpp"
+
+namespace shearjam {
+namespace {
+
+constexpr Real kStep = 1e-6;
+constexpr Real kFdTolerance = 1e-6;  // relative (Frobenius norm), as the brief asks
+
+Real relativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(b.norm(), 1e-300);
+}
+
+// --- The pair laws.
+
+struct ContactCase {
+  Real ai, aj, overlap, angle, s;
+};
+const ContactCase kContacts[] = {{1, 1, 0.02, 0.3, 0.01},    {1, 1.4, 0.005, 1.9, -0.02},
+                                 {1.4, 1, 0.04, 3.5, 0.003}, {1.4, 1.4, 0.01, 5.2, -0.007},
+                                 {1, 1.4, 0.2, 0.0, 0.05},   {1, 1, 0.001, M_PI / 2, 0.001}};
+
+template <class F>
+Eigen::Matrix2d fdInSeparation(Vec2 r, Real ai, Real aj, F force) {
+  Eigen::Matrix2d J;
+  for (int c = 0; c < 2; ++c) {
+    Vec2 dr{c == 0 ? kStep : 0, c == 1 ? kStep : 0};
+    const Vec2 fp = force(testing::pairWithSeparation(r + dr, ai, aj));
+    const Vec2 fm = force(testing::pairWithSeparation(r - dr, ai, aj));
+    J(0, c) = (fp.x - fm.x) / (2 * kStep);
+    J(1, c) = (fp.y - fm.y) / (2 * kStep);
+  }
+  return J;
+}
+
+TEST(PairJacobians, NormalContactForceJacobian) {
+  const NormalContact contact(NormalContactParameters{100});
+  for (const ContactCase& k : kContacts) {
+    const Vec2 r = (k.ai + k.aj - k.overlap) * Vec2{std::cos(k.angle), std::sin(k.angle)};
+    const Eigen::Matrix2d J = contact.forceJacobian(testing::pairWithSeparation(r, k.ai, k.aj));
+    const Eigen::Matrix2d Jfd =
+        fdInSeparation(r, k.ai, k.aj, [&](const PairGeometry& g) { return contact.forceOnI(g); });
+    EXPECT_LT(relativeError(J, Jfd), kFdTolerance) << "J\n" << J << "\nfd\n" << Jfd;
+  }
+  // Out of contact the force and its Jacobian vanish.
+  const PairGeometry apart = testing::pairWithSeparation({2.1, 0.3}, 1, 1);
+  EXPECT_EQ(contact.forceJacobian(apart).norm(), 0.0);
+}
+
+// Without and with the engagement ramp F_t = k_t s min(1, d / d_e) (TangentialSpringParameters::
+// engagementOverlap; d_e = 0.05 puts every case but the 0.2 overlap on the ramp, none at its kink).
+TEST(PairJacobians, TangentialSpringJacobianAndSpringDerivative) {
+  for (Real de : {0.0, 0.05}) {
+    const TangentialSpring spring(
+        TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, de}, 20);
+    for (const ContactCase& k : kContacts) {
+      const Vec2 r = (k.ai + k.aj - k.overlap) * Vec2{std::cos(k.angle), std::sin(k.angle)};
+      const PairGeometry g = testing::pairWithSeparation(r, k.ai, k.aj);
+      const std::string what = "d_e " + std::to_string(de) + " overlap " + std::to_string(k.overlap);
+      const Eigen::Matrix2d J = spring.forceJacobian(g, k.s);
+      const Eigen::Matrix2d Jfd = fdInSeparation(r, k.ai, k.aj, [&](const PairGeometry& q) {
+        const PairVector f = spring.force(q, k.s);
+        return Vec2{f(0), f(1)};
+      });
+      EXPECT_LT(relativeError(J, Jfd), kFdTolerance) << what << "\nJ\n" << J << "\nfd\n" << Jfd;
+      // The force on j is the opposite of the force on i. The torques a k_t s e(d) depend on r_ij
+      // only through the ramp: dT_a/dr = a (k_t s / d_e) dd/dr = -a (k_t s / d_e) n^T on the ramp.
+      const bool onRamp = de > 0 && k.overlap < de;
+      const Vec2 dTdr = onRamp ? (-50 * k.s / de) * g.n : Vec2{};
+      for (int c = 0; c < 2; ++c) {
+        const Vec2 dr{c == 0 ? kStep : 0, c == 1 ? kStep : 0};
+        const PairVector fp = spring.force(testing::pairWithSeparation(r + dr, k.ai, k.aj), k.s);
+        const PairVector fm = spring.force(testing::pairWithSeparation(r - dr, k.ai, k.aj), k.s);
+        const PairVector d = (fp - fm) / (2 * kStep);
+        const Real expected = c == 0 ? dTdr.x : dTdr.y;
+        EXPECT_NEAR(d(2), k.ai * expected, 1e-6 * std::max<Real>(1, std::abs(expected))) << what;
+        EXPECT_NEAR(d(5), k.aj * expected, 1e-6 * std::max<Real>(1, std::abs(expected))) << what;
+        EXPECT_NEAR(d(3), -d(0), 1e-9) << what;
+        EXPECT_NEAR(d(4), -d(1), 1e-9) << what;
+      }
+      const PairVector dfds = spring.forceDerivative(g);
+      const PairVector dfdsFd = (spring.force(g, k.s + kStep) - spring.force(g, k.s - kStep)) / (2 * kStep);
+      EXPECT_LT((dfds - dfdsFd).norm() / dfds.norm(), kFdTolerance) << what;
+    }
+  }
+}
+
+// --- The model as a function of its state.
+
+// A small dense frozen configuration with contacts, friction (mu = infinity) and, optionally,
+// lubrication; at least one contact across the sheared boundary; no listed gap within 1e-4 of 0.
+struct Frozen {
+  std::unique_ptr<StressControlledModel> model;
+  std::vector<Real> y;
+};
+
+Frozen makeFrozen(bool lubrication, int n, Real strain, Real imposed, Real engagement = 0) {
+  for (unsigned seed = 1; seed < 200; ++seed) {
+    Scene scene = testing::withAllEffects(testing::bidisperseScene(n, 0.82, seed));
+    if (!lubrication) scene.lubrication.reset();
+    scene.friction->engagementOverlap = engagement;
+    scene.skin = 0.3;
+    std::vector<Vec2> x =
+        testing::partiallyRelaxed(scene, testing::randomPositions(scene, seed), 0.04, 200, strain);
+    // Unwrap some particles by whole images (the state is unwrapped): nothing may change.
+    for (std::size_t i = 0; i < x.size(); i += 3) x[i] += Vec2{strain * scene.ly + scene.lx, scene.ly};
+    Frozen f;
+    f.model = std::make_unique<StressControlledModel>(scene);
+    f.y = f.model->makeState(x, std::vector<Real>(x.size(), 0.1), strain);
+    const Evaluation& e = f.model->evaluate(f.y.data());
+    bool across = false, clean = true;
+    int contacts = 0;
+    for (const PairGeometry& g : e.pairs) {
+      if (std::abs(g.gap) < 1e-4) clean = false;
+      if (engagement > 0 && std::abs(-g.gap - engagement) < 1e-4) clean = false;  // the ramp's kink
+      if (lubrication && std::abs(g.reducedGap - 0.5) < 1e-4) clean = false;
+      if (g.gap < 0) {
+        ++contacts;
+        across = across || g.image != 0;
+      }
+    }
+    if (!across || !clean || contacts < n / 2) continue;
+    // Spring values: a few 1e-3 (|k_t s| ~ 0.1 of the normal forces), on every owned slot.
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<Real> u(-3e-3, 3e-3);
+    const auto& slotOf = f.model->springSlots().slotOf();
+    for (std::size_t k = 0; k < slotOf.size(); ++k)
+      if (slotOf[k] >= 0) f.y[f.model->layout().spring(slotOf[k])] = u(rng);
+    f.model->setImposedStress(imposed);
+    return f;
+  }
+  ADD_FAILURE() << "no suitable configuration";
+  return {};
+}
+
+// Central differences of a vector function of the state, column by column.
+Eigen::MatrixXd fdJacobian(std::vector<Real> y,
+                           const std::function<Eigen::VectorXd(const std::vector<Real>&)>& f,
+                           Index strainIndex) {
+  const Eigen::VectorXd f0 = f(y);
+  Eigen::MatrixXd J(f0.size(), y.size());
+  for (std::size_t c = 0; c < y.size(); ++c) {
+    // The strain moves image separations by m L_y dgamma ~ 10 dgamma: a smaller step there.
+    const Real h = static_cast<Index>(c) == strainIndex ? kStep / 10 : kStep;
+    const Real keep = y[c];
+    y[c] = keep + h;
+    const Eigen::VectorXd fp = f(y);
+    y[c] = keep - h;
+    const Eigen::VectorXd fm = f(y);
+    y[c] = keep;
+    J.col(c) = (fp - fm) / (2 * h);
+  }
+  return J;
+}
+
+// dF_c/dy assembled by hand from the pair laws: for each contact with J = d(F on i)/d(r_ij) (normal
+// plus spring), dF_i/dx_j = J = -dF_i/dx_i, and F_j = -F_i: dF_j/dx_i = J = -dF_j/dx_j; torques do not depend
+// on positions; d/ds from forceDerivative; d/dgamma through r_ij's image shift, dr_ij/dgamma = -m L_y x_hat.
+Eigen::MatrixXd handContactJacobian(const StressControlledModel& model, const Evaluation& e) {
+  const StateLayout& L = model.layout();
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * L.particles, L.size());
+  const auto& slotOf = model.springSlots().slotOf();
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    if (g.gap >= 0) continue;
+    const Index slot = slotOf[k];
+    const Real s = slot >= 0 ? e.state[L.spring(slot)] : 0;
+    const Eigen::Matrix2d J = model.contact()->forceJacobian(g) + model.friction()->forceJacobian(g, s);
+    const Index ci[2] = {L.x(g.i), L.x(g.j)};
+    // On the engagement ramp (mu = infinity, 0 < d < d_e) the torques a k_t s d / d_e depend on
+    // r_ij too: dT_a/dr_ij = -a (k_t s / d_e) n^T for both particles (same sign).
+    const Real de = model.friction()->parameters().engagementOverlap;
+    if (de > 0 && -g.gap < de && slot >= 0) {
+      const Eigen::RowVector2d dT =
+          -(model.friction()->parameters().stiffness * s / de) * Eigen::RowVector2d(g.n.x, g.n.y);
+      const Real a[2] = {g.ai, g.aj};
+      for (int p = 0; p < 2; ++p) {
+        K.block<1, 2>(ci[p] + 2, ci[1]) += a[p] * dT;
+        K.block<1, 2>(ci[p] + 2, ci[0]) -= a[p] * dT;
+        K(ci[p] + 2, L.strain()) += a[p] * dT(0) * (-g.image * model.box().ly());
+      }
+    }
+    K.block<2, 2>(ci[0], ci[1]) += J;
+    K.block<2, 2>(ci[0], ci[0]) -= J;
+    K.block<2, 2>(ci[1], ci[1]) -= J;
+    K.block<2, 2>(ci[1], ci[0]) += J;
+    const Eigen::Vector2d dFi = -g.image * model.box().ly() * J.col(0);
+    K.block<2, 1>(ci[0], L.strain()) += dFi;
+    K.block<2, 1>(ci[1], L.strain()) -= dFi;
+    if (slot >= 0) {
+      const PairVector d = model.friction()->forceDerivative(g);
+      K.block<3, 1>(3 * g.i, L.spring(slot)) += d.head<3>();
+      K.block<3, 1>(3 * g.j, L.spring(slot)) += d.tail<3>();
+    }
+  }
+  return K;
+}
+
+struct Variant {
+  bool lubrication;
+  Real engagement;  // TangentialSpringParameters::engagementOverlap (0: no ramp)
+};
+void PrintTo(const Variant& v, std::ostream* os) {
+  *os << (v.lubrication ? "lubrication on" : "lubrication off") << ", engagement overlap " << v.engagement;
+}
+std::string describe(const Variant& v) {
+  return std::string(v.lubrication ? "lubrication on" : "lubrication off") + ", engagement overlap " +
+         std::to_string(v.engagement);
+}
+
+class ModelJacobians : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(ModelJacobians, ContactForceVectorAgainstFiniteDifferences) {
+  const Variant v = GetParam();
+  const bool lubrication = v.lubrication;
+  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement);
+  ASSERT_TRUE(f.model);
+  StressControlledModel& model = *f.model;
+  const Eigen::MatrixXd K = handContactJacobian(model, model.evaluate(f.y.data()));
+  const Eigen::MatrixXd Kfd = fdJacobian(
+      f.y, [&](const std::vector<Real>& y) { return Eigen::VectorXd(model.evaluate(y.data()).contactForce); },
+      model.layout().strain());
+  EXPECT_LT(relativeError(K, Kfd), kFdTolerance) << describe(v);
+  // The strain column alone (only the pairs across the sheared boundary contribute to it).
+  const Index sc = model.layout().strain();
+  ASSERT_GT(K.col(sc).norm(), 0);
+  EXPECT_LT((K.col(sc) - Kfd.col(sc)).norm() / K.col(sc).norm(), kFdTolerance) << describe(v);
+}
+
+Eigen::MatrixXd dense(const linalg::CscMatrix& m) {
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(m.rows, m.cols);
+  for (long c = 0; c < m.cols; ++c)
+    for (long k = m.colPtr[c]; k < m.colPtr[c + 1]; ++k) d(m.rowIdx[k], c) += m.values[k];
+  return d;
+}
+
+// The Newton matrix of NewtonSystem.hpp, block by block, against what the finite differences and
+// the model.md laws say it should hold (the model's own NewtonSystem is private, so a second one is
+// linearised at the same evaluation: it is the same class and the same code path).
+TEST_P(ModelJacobians, NewtonMatrixBlocks) {
+  const Variant v = GetParam();
+  const bool lubrication = v.lubrication;
+  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement);
+  ASSERT_TRUE(f.model);
+  StressControlledModel& model = *f.model;
+  const StateLayout& L = model.layout();
+  const Index np = 3 * L.particles, n = L.size(), sc = L.strain();
+  const Evaluation e = model.evaluate(f.y.data());
+  const Real gamma = 0.013, gdot = e.shearRate;
+  NewtonSystem ns;
+  ns.linearise(model, e, 1);
+  ns.factorize(gamma);
+  const Eigen::MatrixXd M = dense(ns.matrix());
+  ASSERT_EQ(M.rows(), n);
+  const Eigen::MatrixXd R = Eigen::MatrixXd(model.resistance().matrix());
+  const Eigen::MatrixXd Kfd = fdJacobian(
+      f.y, [&](const std::vector<Real>& y) { return Eigen::VectorXd(model.evaluate(y.data()).contactForce); },
+      sc);
+  const std::string what = describe(v);
+
+  // Particle rows, particle and spring columns: R - g gdot R D - g K, (R D)[:, y_i] = R[:, x_i].
+  Eigen::MatrixXd expected = -gamma * Kfd.leftCols(sc);
+  expected.leftCols(np) += R;
+  for (Index i = 0; i < L.particles; ++i) expected.col(L.y(i)).head(np) -= gamma * gdot * R.col(L.x(i));
+  EXPECT_LT(relativeError(M.topLeftCorner(np, sc), expected), kFdTolerance) << what;
+  // Particle rows, strain column: -(g dF_c/dgamma + c), c = R_FE:E_hat + R u_hat, u_hat = (y_i, 0, -1/2).
+  Eigen::VectorXd uhat = Eigen::VectorXd::Zero(np);
+  for (Index i = 0; i < L.particles; ++i) {
+    uhat(3 * i) = f.y[L.y(i)];
+    uhat(3 * i + 2) = -0.5;
+  }
+  const Eigen::VectorXd strainCol = -(gamma * Kfd.col(sc) + e.strainForcing + R * uhat);
+  EXPECT_LT((M.col(sc).head(np) - strainCol).norm() / strainCol.norm(), kFdTolerance) << what;
+
+  // Spring rows. With ds/dt = P(y) f(y) (f the state rates, P the map of the rates onto v_t of
+  // model.md §4, transcribed here: v_t = t.(U_j - U_i - m gdot L_y x_hat) - (a_i w_i + a_j w_j)),
+  // the spring rows of (I - g J) d = b, rewritten with the exact relation g J_f d = d - b, read
+  //   d_s - P d - g G d = b_s - P b,   G = (dP/dy) f = J_s - P J_f  (the turning of t with the pair).
+  // NewtonSystem.hpp keeps G, so the expected rows are e_s - P - g (J_s - P J_f) with J_s, J_f from
+  // finite differences of rhs. This is exact with lubrication too (G does not involve R). Relaxing
+  // slots (out of contact or unowned) carry 1 + g / tau_r on the diagonal and nothing else.
+  const Eigen::MatrixXd Jfd = fdJacobian(
+      f.y,
+      [&](const std::vector<Real>& y) {
+        Eigen::VectorXd r(n);
+        model.rhs(0, y.data(), r.data());
+        return r;
+      },
+      sc);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(L.springCapacity, n);
+  Eigen::MatrixXd springRows = Eigen::MatrixXd::Zero(L.springCapacity, n);
+  for (Index s = 0; s < L.springCapacity; ++s) springRows(s, L.spring(s)) = 1 + gamma / 1e-3;
+  const auto& slotOf = model.springSlots().slotOf();
+  int sticking = 0;
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    const Index slot = slotOf[k];
+    if (slot < 0 || g.gap >= 0) continue;
+    ++sticking;
+    P(slot, L.x(g.i)) = -g.t.x;
+    P(slot, L.y(g.i)) = -g.t.y;
+    P(slot, L.angle(g.i)) = -g.ai;
+    P(slot, L.x(g.j)) = g.t.x;
+    P(slot, L.y(g.j)) = g.t.y;
+    P(slot, L.angle(g.j)) = -g.aj;
+    P(slot, sc) = -g.image * model.box().ly() * g.t.x;
+    springRows(slot, L.spring(slot)) = 1;
+    const Eigen::RowVectorXd G = Jfd.row(L.spring(slot)) - P.row(slot) * Jfd;
+    springRows.row(slot) -= P.row(slot) + gamma * G;
+  }
+  ASSERT_GT(sticking, 0);
+  // The P entries are exact; G comes from differences (error ~1e-9 of |J| ~ 1e2, times g).
+  EXPECT_LT((M.middleRows(np, L.springCapacity) - springRows).norm() / springRows.norm(), kFdTolerance)
+      << what;
+  EXPECT_GT(P.col(sc).norm(), 0) << "no sticking contact across the sheared boundary";
+
+  // Last row: -g d gdot / dy, 1 - g d gdot / dgamma. Without lubrication gdot = sigma_t - W_xy / A
+  // exactly and the finite differences of the model's shear rate are the reference.
+  if (!lubrication) {
+    const Eigen::MatrixXd dg = fdJacobian(
+        f.y,
+        [&](const std::vector<Real>& y) {
+          return Eigen::VectorXd::Constant(1, model.evaluate(y.data()).shearRate);
+        },
+        sc);
+    Eigen::RowVectorXd lastRow = -gamma * dg.row(0);
+    lastRow(sc) += 1;
+    EXPECT_LT((M.row(sc) - lastRow).norm() / (gamma * dg.norm()), kFdTolerance) << what;
+  } else {
+    // With lubrication the Newton matrix keeps R, R_FE and sigma_P frozen (NewtonSystem.hpp). Then
+    // gdot = (sigma_t - sigma_I) / sigma_P with sigma_I = (W_xy - F_c . V_h) / A (V_c . R_FE:E =
+    // F_c . R^-1 R_FE:E), so d gdot / dy = -(dW_xy / dy - V_h^T dF_c / dy) / (A sigma_P), with
+    // dW_xy and dF_c from finite differences and V_h, sigma_P frozen at the base state.
+    const Real area = model.box().area();
+    const Eigen::MatrixXd dW = fdJacobian(
+        f.y,
+        [&](const std::vector<Real>& y) {
+          return Eigen::VectorXd::Constant(1, model.evaluate(y.data()).contactStressXY * area);
+        },
+        sc);
+    const Eigen::RowVectorXd dgFrozen =
+        -(dW.row(0) - e.velocityUnitRate.transpose() * Kfd) / (area * e.unitRateStressXY);
+    Eigen::RowVectorXd lastRow = -gamma * dgFrozen;
+    lastRow(sc) += 1;
+    EXPECT_LT((M.row(sc) - lastRow).norm() / (gamma * dgFrozen.norm()), kFdTolerance) << what;
+  }
+}
+
+// newtonSolve against a dense finite-difference Jacobian of rhs. Without lubrication R is constant,
+// R_FE = 0 and sigma_P = 1, and NewtonSystem.hpp neglects nothing else (the geometric part dP/dy of
+// the spring rows is kept): for d random and b = (I - g J_fd) d, newtonSolve(b) must return d to the
+// accuracy of the differences. With lubrication dR/dy is neglected by design: reported, not asserted.
+TEST_P(ModelJacobians, NewtonSolveInvertsFiniteDifferenceNewtonMatrix) {
+  const Variant v = GetParam();
+  const bool lubrication = v.lubrication;
+  for (Real gamma : {1e-3, 1e-2}) {
+    Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement);
+    ASSERT_TRUE(f.model);
+    StressControlledModel& model = *f.model;
+    const Index n = model.size();
+    const Eigen::MatrixXd Jfd = fdJacobian(
+        f.y,
+        [&](const std::vector<Real>& y) {
+          Eigen::VectorXd r(n);
+          model.rhs(0, y.data(), r.data());
+          return r;
+        },
+        model.layout().strain());
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<Real> u(-1, 1);
+    Eigen::VectorXd d(n);
+    for (Index k = 0; k < n; ++k) d(k) = u(rng);
+    Eigen::VectorXd b = d - gamma * Jfd * d;
+    model.newtonSetup(0, f.y.data(), gamma, false);
+    model.newtonSolve(b.data());
+    const Real err = (b - d).norm() / d.norm();
+    // The same with the particle and spring parts of J flipped in sign: what a sign error costs.
+    Eigen::VectorXd bWrong = d + gamma * Jfd * d;
+    model.newtonSolve(bWrong.data());
+    const Real wrong = (bWrong - d).norm() / d.norm();
+    std::cout << "[ newton  ] " << describe(v) << ", gamma " << gamma << ": |x - d| / |d| = " << err
+              << "  (with J -> -J: " << wrong << ", gamma |J_fd| = " << gamma * Jfd.norm() << ")\n";
+    if (!lubrication) {
+      // Measured ~1e-10 (finite-difference error amplified by the solve); a sign error in any
+      // block gives O(1) (the J -> -J line), dropping the dP/dy term gave ~1e-4..1e-3.
+      EXPECT_LT(err, 1e-6) << describe(v) << ", gamma " << gamma;
+      EXPECT_GT(wrong, 1e-2);
+    }
+  }
+}
+
+// The engagement ramp (TangentialSpringParameters::engagementOverlap, d_e = 0.05 so that most
+// contacts of the frozen configuration, with overlaps up to 0.04, are on it) in its own cases.
+INSTANTIATE_TEST_SUITE_P(Variants, ModelJacobians,
+                         ::testing::Values(Variant{false, 0}, Variant{true, 0}, Variant{false, 0.05},
+                                           Variant{true, 0.05}),
+                         [](const ::testing::TestParamInfo<Variant>& info) {
+                           return std::string(info.param.lubrication ? "Lubrication" : "NoLubrication") +
+                                  (info.param.engagement > 0 ? "EngagementRamp" : "NoRamp");
+                         });
+
+}  // namespace
+}  // namespace shearjam
