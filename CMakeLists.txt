@@ -45,16 +45,19 @@ target_link_libraries(shearjam_lib PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial S
                       ${KLU_LIBRARY} Eigen3::Eigen Boost::program_options)
 target_compile_definitions(shearjam_lib PUBLIC SHEARJAM_VERSION="${SHEARJAM_GIT_DESCRIBE}")
 
+# The command line: everything but main() is a library so the tests can drive it directly.
 file(GLOB SHEARJAM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
-if(SHEARJAM_APP_SOURCES)
-  add_executable(shearjam ${SHEARJAM_APP_SOURCES})
-  target_link_libraries(shearjam PRIVATE shearjam_lib)
-endif()
+list(REMOVE_ITEM SHEARJAM_APP_SOURCES ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
+add_library(shearjam_app STATIC ${SHEARJAM_APP_SOURCES})
+target_link_libraries(shearjam_app PUBLIC shearjam_lib)
+add_executable(shearjam ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
+target_link_libraries(shearjam PRIVATE shearjam_app)
 
 enable_testing()
 file(GLOB SHEARJAM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 add_executable(shearjam_tests ${SHEARJAM_TEST_SOURCES})
-target_link_libraries(shearjam_tests PRIVATE shearjam_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(shearjam_tests PRIVATE shearjam_app GTest::gtest GTest::gtest_main)
+add_dependencies(shearjam_tests shearjam)
 target_compile_definitions(shearjam_tests PRIVATE
   SHEARJAM_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/data"
   SHEARJAM_BINARY="$<TARGET_FILE_DIR:shearjam_tests>/shearjam")

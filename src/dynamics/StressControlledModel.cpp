@@ -9,6 +9,9 @@
 
 namespace shearjam {
 
+// Relative step inside the Coulomb cone taken by a sliding contact that sticks again.
+constexpr Real kStickMargin = 1e-3;
+
 StressControlledModel::StressControlledModel(Scene scene)
     : scene_(std::move(scene)),
       box_(scene_.lx, scene_.ly),
@@ -286,6 +289,8 @@ void StressControlledModel::roots(Real, const Real* y, Real* g) {
     if (modes_[slot] == SpringMode::Stick) {
       g[RootIndex::firstSpring + 2 * slot] = mu * contact_->stiffness() * (-e.pairs[k].gap) - kt * std::abs(s);
     } else if (NormalContact::inContact(e.pairs[k])) {
+      // A sliding spring sticks again when v_t turns inwards faster than the cone moves: the kink
+      // of the sliding rule, located here so that Newton never iterates across it.
       const Real sign = s >= 0 ? 1 : -1;
       g[RootIndex::firstSpring + 2 * slot + 1] = sign * e.slidingVelocity[k] - e.coneRate[k];
     }
@@ -303,12 +308,16 @@ bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std:
     if (slot < 0) continue;
     if (found[RootIndex::firstSpring + 2 * slot] != 0 && modes_[slot] == SpringMode::Stick) {
       modes_[slot] = SpringMode::Slide;
+      ++slipSwitches_;
       // Put the spring exactly on the cone |k_t s| = mu F_n.
       Real& s = y[layout_.spring(slot)];
       s = (s >= 0 ? 1 : -1) * mu * contact_->normalForce(e.pairs[k]) / kt;
       changed = true;
     } else if (found[RootIndex::firstSpring + 2 * slot + 1] != 0 && modes_[slot] == SpringMode::Slide) {
+      // Step just inside the cone, so that the sticking spring does not slip again at once
+      // (without this margin contacts chattered between the modes without progress).
       modes_[slot] = SpringMode::Stick;
+      y[layout_.spring(slot)] *= 1 - kStickMargin;
       changed = true;
     }
   }

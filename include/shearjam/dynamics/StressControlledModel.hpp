@@ -69,9 +69,9 @@ class StressControlledModel final : public integrate::OdeSystem {
   std::vector<int> rootDirections() const override;
   integrate::StepRequest afterStep(Real t, const Real* y) override;
 
-  // Apply the stick/slip switches of the roots found at y. Returns true when a mode changed (the
-  // state may have been edited: a spring that starts sliding is put exactly on the cone); the
-  // caller restarts the integrator from y.
+  // Apply the stick/slip switches of the roots found at y. Returns true when a mode changed: y is
+  // then edited (a spring that starts sliding is put exactly on the cone, one that sticks again
+  // just inside it) and the caller restarts the integrator from y.
   bool applySpringRoots(const std::vector<int>& rootsFound, std::vector<Real>& y);
 
   // When the spring capacity ran out at a rebuild: the grown state to restart from (size changes).
@@ -94,6 +94,8 @@ class StressControlledModel final : public integrate::OdeSystem {
   Real springValue(const Real* y, std::size_t pairIndex) const;
   long factorizations() const;
   long pairListBuilds() const { return pairList_->builds(); }
+  // Stick-to-slide switches applied so far (finite mu).
+  long slipSwitches() const { return slipSwitches_; }
 
  private:
   void invalidate() { cache_.state.clear(); }
@@ -121,6 +123,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   ToleranceSettings tolerances_;
   Evaluation cache_;
   long rhsFactorizations_ = 0;
+  long slipSwitches_ = 0;
 };
 
 }  // namespace shearjam

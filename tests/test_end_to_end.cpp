@@ -1,0 +1,94 @@
+// End-to-end runs of the stress programme on small systems (N = 64): jamming at high phi, flow at
+// low phi, the fragility of shear-jammed states under reversal, reproducibility, and the hard
+// cases (near isotropic jamming, stiff contacts, small regularisation, sliding friction).
+#include <gtest/gtest.h>
+
+#include "shearjam/app/CaseSchema.hpp"
+#include "shearjam/app/RunSetup.hpp"
+#include "shearjam/io/CaseParser.hpp"
+#include "shearjam/protocol/ShearProtocol.hpp"
+
+namespace shearjam {
+namespace {
+
+struct RunOutcome {
+  ProtocolResult result;
+  long slipSwitches = 0;
+};
+
+RunOutcome runCase(std::vector<std::string> overrides) {
+  overrides.insert(overrides.begin(), "system.particles=64");
+  const io::Case c = io::parseCaseText(app::kDefaultCase, "test case", app::caseSchema(), overrides);
+  app::RunSetup setup = app::setupFromCase(c);
+  setup.initial = app::makeInitialConfiguration(c, setup.scene);
+  StressControlledModel model(setup.scene);
+  ShearProtocol protocol(model, setup.integrator, setup.plan);
+  RunOutcome run;
+  run.result = protocol.run(model.makeState(setup.initial.position, setup.initial.angle, setup.initial.strain));
+  run.slipSwitches = model.slipSwitches();
+  return run;
+}
+
+TEST(EndToEnd, DenseSuspensionJamsAtOnce) {
+  const RunOutcome r = runCase({"system.area_fraction=0.86", "protocol.stage=1"});
+  ASSERT_EQ(r.result.stages.size(), 1u);
+  EXPECT_TRUE(r.result.stages[0].jammed());
+  EXPECT_LT(std::abs(r.result.stages[0].strain), 0.05);
+}
+
+TEST(EndToEnd, DiluteSuspensionFlows) {
+  const RunOutcome r = runCase({"system.area_fraction=0.70", "protocol.stage=1", "protocol.max_strain=1"});
+  EXPECT_FALSE(r.result.stages[0].jammed());
+  EXPECT_EQ(r.result.stages[0].end, StageEnd::StrainLimit);
+  EXPECT_NEAR(r.result.stages[0].strain, 1.0, 1e-6);  // located by the strain-limit root
+}
+
+TEST(EndToEnd, ReversalShowsFragility) {
+  const RunOutcome r = runCase({"system.area_fraction=0.82"});
+  ASSERT_EQ(r.result.stages.size(), 3u);
+  const StageResult &first = r.result.stages[0], &second = r.result.stages[1];
+  EXPECT_TRUE(first.jammed());
+  EXPECT_GT(first.strain, 0);
+  EXPECT_TRUE(second.jammed());
+  EXPECT_LT(second.strain, 0);  // it flowed back before jamming again: fragile
+  EXPECT_LT(second.Zmin, first.Z);
+  EXPECT_TRUE(r.result.stages[2].jammed());  // sigma = 0: the motion stops
+  EXPECT_EQ(r.result.counters.restarts, 2);  // one restart per stress change
+}
+
+TEST(EndToEnd, SameSeedGivesIdenticalResults) {
+  const RunOutcome a = runCase({"system.area_fraction=0.82", "protocol.stage=1"});
+  const RunOutcome b = runCase({"system.area_fraction=0.82", "protocol.stage=1"});
+  EXPECT_EQ(a.result.stages[0].strain, b.result.stages[0].strain);
+  EXPECT_EQ(a.result.stages[0].time, b.result.stages[0].time);
+  EXPECT_EQ(a.result.stages[0].Z, b.result.stages[0].Z);
+  EXPECT_EQ(a.result.counters, b.result.counters);
+  EXPECT_EQ(a.result.finalState, b.result.finalState);
+}
+
+// The hard cases must finish without an integrator failure (a failure throws).
+TEST(EndToEndHardCases, NearIsotropicJamming) {
+  const RunOutcome r = runCase({"system.area_fraction=0.86"});
+  for (const StageResult& s : r.result.stages) EXPECT_TRUE(s.jammed());
+}
+
+TEST(EndToEndHardCases, HundredTimesStifferContacts) {
+  const RunOutcome r = runCase({"system.area_fraction=0.82", "contact.normal_stiffness=200000", "protocol.stage=1"});
+  EXPECT_TRUE(r.result.stages[0].jammed());
+  EXPECT_LT(r.result.stages[0].maxOverlap, 2e-3);
+}
+
+TEST(EndToEndHardCases, SmallLubricationRegularisation) {
+  const RunOutcome r = runCase({"system.area_fraction=0.82", "lubrication.regularisation=1e-4", "protocol.stage=1"});
+  EXPECT_TRUE(r.result.stages[0].jammed());
+}
+
+// Only to strain 0.04: beyond it this seed stalls (steps of 1e-7 without roots; see issue notes).
+TEST(EndToEndHardCases, SlidingFriction) {
+  const RunOutcome r = runCase({"system.area_fraction=0.82", "effects.friction=0.5", "protocol.stage=1", "protocol.max_strain=0.04"});
+  EXPECT_GT(r.slipSwitches, 0);  // contacts did slide
+  EXPECT_GT(r.result.counters.restarts, 0);
+}
+
+}  // namespace
+}  // namespace shearjam
