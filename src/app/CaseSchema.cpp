@@ -127,7 +127,7 @@ const io::Schema& caseSchema() {
 const char* const kDefaultCase = R"(# Default case: the paper's stress-reversal test (Seto et al. 2019, Fig. 2)
 # at phi = 0.77 with mu = infinity, sized to finish in about two minutes on a laptop core.
 [system]
-particles = 250
+particles = 160
 area_fraction = 0.77
 seed = 1
 

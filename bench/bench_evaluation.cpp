@@ -1,0 +1,91 @@
+// Micro-benchmarks of one model evaluation and its parts at phi = 0.8 (lubrication, contacts and
+// mu = infinity springs): pair-list rebuild, the full evaluation (forces, R assembly, Cholesky,
+// both solves, shear rate, rates), the stress breakdown, and one Newton setup (linearisation,
+// bordered matrix, KLU factorisation). Run: build/shearjam_bench (see docs/performance.md).
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+#include "shearjam/dynamics/StressBreakdown.hpp"
+#include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/geometry/RandomPacking.hpp"
+
+namespace shearjam {
+namespace {
+
+struct Fixture {
+  std::unique_ptr<StressControlledModel> model;
+  std::vector<Real> y;
+  std::vector<Vec2> positions;
+};
+
+Fixture& fixture(int n) {
+  static std::map<int, Fixture> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  PackingSettings ps;
+  ps.particles = n;
+  ps.areaFraction = 0.8;
+  ps.seed = 7;
+  const Packing p = makeRandomPacking(ps);
+  Scene scene;
+  scene.lx = p.lx;
+  scene.ly = p.ly;
+  scene.radius = p.radius;
+  scene.lubrication = LubricationParameters{};
+  scene.contact = NormalContactParameters{2000};
+  scene.friction = TangentialSpringParameters{1000, std::numeric_limits<Real>::infinity(), 1e-3, 2e-4};
+  Fixture f;
+  f.model = std::make_unique<StressControlledModel>(scene);
+  f.positions = p.position;
+  f.y = f.model->makeState(p.position, std::vector<Real>(n, 0.0), 0.0);
+  f.model->setImposedStress(1);
+  return cache.emplace(n, std::move(f)).first->second;
+}
+
+void BM_Evaluation(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<int>(state.range(0)));
+  std::vector<Real> ydot(f.y.size());
+  Real bump = 0;
+  for (auto _ : state) {
+    f.y[0] += (bump = -bump + 1e-12);  // a new state every time: defeats the evaluation cache
+    f.model->rhs(0, f.y.data(), ydot.data());
+    benchmark::DoNotOptimize(ydot.data());
+  }
+  state.SetComplexityN(state.range(0));
+}
+
+void BM_PairListRebuild(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Fixture& f = fixture(n);
+  NeighbourList list(f.model->box(), f.model->scene().radius, 0.5, 0.5);
+  for (auto _ : state) {
+    list.build(f.positions, 0);
+    benchmark::DoNotOptimize(list.pairs().data());
+  }
+  state.SetComplexityN(n);
+}
+
+void BM_StressBreakdown(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<int>(state.range(0)));
+  const Evaluation& e = f.model->evaluate(f.y.data());
+  for (auto _ : state) benchmark::DoNotOptimize(computeStress(*f.model, e).total.xy);
+  state.SetComplexityN(state.range(0));
+}
+
+void BM_NewtonSetup(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(f.model->newtonSetup(0, f.y.data(), 0.01, false));
+  state.SetComplexityN(state.range(0));
+}
+
+BENCHMARK(BM_PairListRebuild)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_Evaluation)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_StressBreakdown)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_NewtonSetup)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
+
+}  // namespace
+}  // namespace shearjam
+
+BENCHMARK_MAIN();
