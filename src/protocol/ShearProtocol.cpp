@@ -12,7 +12,9 @@ ShearProtocol::ShearProtocol(StressControlledModel& model, integrate::Integrator
 
 Sample ShearProtocol::sampleAt(const Real* y, Real t) {
   const Evaluation& e = model_.evaluate(y);
-  return makeSample(model_, e, t, position_.stage, e.strain - position_.stageStartStrain);
+  Sample s = makeSample(model_, e, t, position_.stage, e.strain - position_.stageStartStrain);
+  if (integrator_) s.counters = integrator_->counters();
+  return s;
 }
 
 ProtocolResult ShearProtocol::run(std::vector<Real> y0) {
@@ -25,6 +27,7 @@ ProtocolResult ShearProtocol::run(std::vector<Real> y0) {
 ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<StageResult> done) {
   position_ = from;
   integrate::CvodeIntegrator integrator(model_, settings_);
+  integrator_ = &integrator;
   ProtocolResult result;
   result.stages = std::move(done);
   bool fresh = true;
@@ -40,6 +43,7 @@ ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<S
   result.pairListBuilds = model_.pairListBuilds();
   result.finalState = position_.state;
   result.finalTime = position_.time;
+  integrator_ = nullptr;
   return result;
 }
 
@@ -109,15 +113,18 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
       position_.state = model_.resizeState(position_.state);
       integrator.initialize(position_.time, position_.state.data());
     }
-    const Sample s = sampleAt(position_.state.data(), position_.time);
-    position_.Zmin = std::min(position_.Zmin, s.count.Z);
+    // Z_min needs the contact number after every step; the full sample (stresses) only when it is
+    // written out.
+    position_.Zmin = std::min(position_.Zmin, contactNumber(model_, model_.evaluate(position_.state.data())).Z);
     const Real strainNow = position_.state[strainIndex] - position_.stageStartStrain;
-    if (ended || std::abs(strainNow - lastSampleStrain) >= plan_.sampleStrain || ++stepsSinceSample >= plan_.sampleSteps) {
-      if (!ended) for (auto* o : observers_) o->onSample(s);
-      lastSampleStrain = strainNow;
-      stepsSinceSample = 0;
-    }
-    if (ended) {
+    const bool due = std::abs(strainNow - lastSampleStrain) >= plan_.sampleStrain || ++stepsSinceSample >= plan_.sampleSteps;
+    if (!due && !ended) continue;
+    const Sample s = sampleAt(position_.state.data(), position_.time);
+    lastSampleStrain = strainNow;
+    stepsSinceSample = 0;
+    if (!ended) {
+      for (auto* o : observers_) o->onSample(s);
+    } else {
       r.strain = strainNow;
       r.time = position_.time;
       r.duration = position_.time - position_.stageStartTime;

@@ -26,5 +26,7 @@ struct Sample {
 // Build the observation of an evaluation (contacts, rattlers, stresses).
 class StressControlledModel;
 Sample makeSample(const StressControlledModel& model, const Evaluation& e, Real time, int stage, Real stageStrain);
+// Only the contacts and the rattler-free contact number (cheap: no stresses).
+ContactCount contactNumber(const StressControlledModel& model, const Evaluation& e);
 
 }  // namespace shearjam

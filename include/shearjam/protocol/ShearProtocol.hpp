@@ -82,6 +82,7 @@ class ShearProtocol {
   StagePlan plan_;
   std::vector<ProtocolObserver*> observers_;
   ProtocolPosition position_;
+  const integrate::CvodeIntegrator* integrator_ = nullptr;  // the one running, for counters
 };
 
 }  // namespace shearjam

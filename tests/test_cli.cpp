@@ -1,0 +1,429 @@
+// The shearjam executable as a user meets it: every class of bad input is refused with exit status
+// 2 and a message naming the file and the [section] key before any output is written; --version,
+// --help and the schema; generate then run from the generated configuration, with every output
+// file and its columns; atomic outputs; analyse; reproducibility; the shipped case files and the
+// generated docs/case-file.md staying true. Each test works in a fresh temporary directory.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "shearjam/app/CaseSchema.hpp"
+#include "shearjam/io/Case.hpp"
+#include "shearjam/io/CaseParser.hpp"
+#include "shearjam/io/ConfigurationFile.hpp"
+#include "shearjam/io/Json.hpp"
+#include "shearjam/io/TsvTable.hpp"
+
+namespace shearjam {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The source tree: SHEARJAM_REFERENCE_DIR is <source>/tests/data.
+fs::path sourceDir() { return fs::path(SHEARJAM_REFERENCE_DIR).parent_path().parent_path(); }
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeFile(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+// Single quotes for the shell.
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct Outcome {
+  int status = -1;  // the exit status; -1 if the process did not exit normally
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static std::atomic<int> counter{0};
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("shearjam_cli_" + std::string(info->name()) + "_" +
+                                        std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    if (!HasFailure()) fs::remove_all(dir_, ignored);  // kept for inspection after a failure
+  }
+
+  // Runs `shearjam ARGS` in the test's directory with stdout and stderr captured to files.
+  Outcome shearjam(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string command = "cd " + quoted(dir_.string()) + " && " + quoted(SHEARJAM_BINARY) + " " + args +
+                                " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
+    const int raw = std::system(command.c_str());
+    Outcome o;
+    o.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    o.out = readFile(out);
+    o.err = readFile(err);
+    fs::remove(out);
+    fs::remove(err);
+    return o;
+  }
+
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  // A bad input: exit status 2, every expected fragment in the message, and no work done (the
+  // output folder not created, or at least left empty; no run.json in any case).
+  void expectRefused(const std::string& args, const std::vector<std::string>& fragments) const {
+    SCOPED_TRACE("shearjam " + args);
+    const Outcome o = shearjam(args + " --out out");
+    EXPECT_EQ(o.status, 2) << o.err;
+    for (const std::string& f : fragments) EXPECT_NE(o.err.find(f), std::string::npos) << "no \"" << f << "\" in: " << o.err;
+    EXPECT_NE(o.err.find("error"), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(path("out") / "run.json"));
+    EXPECT_TRUE(!fs::exists(path("out")) || fs::is_empty(path("out"))) << "output written for a bad input";
+  }
+
+  // A case file holding `text`, named by its absolute path (so messages can be matched against it).
+  std::string caseFile(const std::string& text, const std::string& name = "case.ini") const {
+    writeFile(path(name), text);
+    return path(name).string();
+  }
+
+  fs::path dir_;
+};
+
+// ------------------------------------------------------------------------------------------------
+// Bad input
+
+TEST_F(Cli, UnknownKeyIsRefusedWithASuggestion) {
+  const std::string f = caseFile("[contact]\nnormal_stifness = 100\n");
+  expectRefused("run " + quoted(f), {f, "[contact] normal_stifness", "unknown key", "did you mean 'normal_stiffness'",
+                                     "line 2"});
+}
+
+TEST_F(Cli, UnknownSectionIsRefused) {
+  const std::string f = caseFile("[system]\nparticles = 16\n[contakt]\nnormal_stiffness = 100\n");
+  expectRefused("run " + quoted(f), {f, "[contakt]", "unknown section", "did you mean [contact]", "line 3"});
+}
+
+TEST_F(Cli, ValueOfTheWrongTypeIsRefused) {
+  const std::string f = caseFile("[system]\nparticles = many\n");
+  expectRefused("run " + quoted(f), {f, "[system] particles", "expected an integer", "\"many\""});
+}
+
+TEST_F(Cli, NaNIsRefused) {
+  const std::string f = caseFile("[system]\narea_fraction = nan\n");
+  expectRefused("run " + quoted(f), {f, "[system] area_fraction", "expected a real number", "\"nan\""});
+}
+
+TEST_F(Cli, OutOfRangeValueIsRefused) {
+  const std::string f = caseFile("[system]\narea_fraction = 1.5\n");
+  expectRefused("run " + quoted(f), {f, "[system] area_fraction", "(0, 0.95]", "\"1.5\""});
+}
+
+// Every key of the case schema has a default (nothing is required), so the case whose only
+// problem is a key count is a non-repeatable key given twice.
+TEST_F(Cli, SchemaHasNoRequiredKeys) {
+  for (const io::ParameterDecl& p : app::caseSchema().parameters())
+    EXPECT_TRUE(p.defaultValue.has_value()) << "[" << p.section << "] " << p.key
+                                            << " is required now: add a missing-key test to test_cli.cpp";
+}
+
+TEST_F(Cli, NonRepeatableKeyGivenTwiceIsRefused) {
+  const std::string f = caseFile("[system]\nparticles = 16\nseed = 1\nseed = 2\n");
+  expectRefused("run " + quoted(f), {f, "[system] seed", "given twice", "lines 3 and 4"});
+}
+
+TEST_F(Cli, SectionOfADisabledEffectIsRefused) {
+  const std::string f = caseFile("[system]\nparticles = 16\n[effects]\nfriction = off\n[friction]\nrelaxation_time = 1e-3\n");
+  expectRefused("run " + quoted(f), {f, "[friction]", "effect is off", "[friction] relaxation_time", "effects.friction"});
+}
+
+TEST_F(Cli, FrictionWithoutContactsIsRefused) {
+  const std::string f = caseFile("[system]\nparticles = 16\n[effects]\ncontact = off\nfriction = inf\n");
+  expectRefused("run " + quoted(f), {f, "[effects] friction"});
+}
+
+TEST_F(Cli, MalformedSetIsRefused) {
+  expectRefused("run --set contact.normal_stiffness", {"--set", "contact.normal_stiffness", "section.key=value"});
+  expectRefused("run --set normal_stiffness=100", {"--set", "section.key=value"});
+}
+
+TEST_F(Cli, BadSetValueIsRefused) {
+  expectRefused("run --set contact.normal_stiffness=-1", {"--set", "[contact] normal_stiffness", "\"-1\""});
+  expectRefused("run --set contact.normal_stifness=100", {"--set", "[contact] normal_stifness", "did you mean"});
+}
+
+TEST_F(Cli, BadSetValueOverACaseFileIsRefused) {
+  const std::string f = caseFile("[system]\nparticles = 16\n");
+  expectRefused("run " + quoted(f) + " --set system.area_fraction=1.5", {"--set", "[system] area_fraction", "\"1.5\""});
+}
+
+TEST_F(Cli, MissingCaseFileIsRefused) {
+  const std::string f = path("nothere.ini").string();
+  expectRefused("run " + quoted(f), {f, "no such file"});
+}
+
+TEST_F(Cli, MissingConfigurationFileIsRefused) {
+  const std::string f = path("nothere.conf").string();
+  expectRefused("run --set system.particles=16 --set system.configuration=" + quoted(f), {f, "no such file"});
+}
+
+TEST_F(Cli, UnknownOptionIsRefused) {
+  expectRefused("run --bogus", {"unknown option --bogus"});
+  const Outcome o = shearjam("frobnicate");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("unknown command"), std::string::npos) << o.err;
+}
+
+TEST_F(Cli, EveryProblemOfAFileIsReportedAtOnce) {
+  const std::string f = caseFile("[system]\nparticles = many\narea_fraction = 1.5\n[contact]\nnormal_stifness = 1\n");
+  expectRefused("run " + quoted(f), {"[system] particles", "[system] area_fraction", "[contact] normal_stifness"});
+}
+
+// ------------------------------------------------------------------------------------------------
+// Version, help, schema, docs
+
+TEST_F(Cli, VersionHelpAndSchema) {
+  Outcome o = shearjam("--version");
+  EXPECT_EQ(o.status, 0);
+  EXPECT_EQ(o.out.rfind("shearjam ", 0), 0u) << o.out;
+  o = shearjam("--help");
+  EXPECT_EQ(o.status, 0);
+  EXPECT_NE(o.out.find("usage"), std::string::npos);
+  o = shearjam("run --help");
+  EXPECT_EQ(o.status, 0);
+  EXPECT_NE(o.out.find("shearjam run"), std::string::npos);
+  EXPECT_FALSE(fs::exists(path("out"))) << "--help ran the case";
+  o = shearjam("case --schema");
+  EXPECT_EQ(o.status, 0);
+  EXPECT_NE(o.out.find("normal_stiffness"), std::string::npos);
+  EXPECT_NE(o.out.find("[contact]"), std::string::npos);
+  o = shearjam("");
+  EXPECT_EQ(o.status, 2);  // no command: usage on stderr
+}
+
+TEST_F(Cli, CaseFileDocumentationIsUpToDate) {
+  const Outcome o = shearjam("case --schema --markdown");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const fs::path doc = sourceDir() / "docs" / "case-file.md";
+  ASSERT_TRUE(fs::exists(doc)) << doc;
+  EXPECT_TRUE(readFile(doc) == o.out)
+      << doc << " is out of date; regenerate it with: build/shearjam case --schema --markdown > docs/case-file.md";
+}
+
+// ------------------------------------------------------------------------------------------------
+// generate, run, analyse
+
+void expectMember(const io::JsonValue& object, const std::string& key, const std::string& where) {
+  EXPECT_NE(object.find(key), nullptr) << where << " has no \"" << key << "\"";
+}
+
+std::vector<std::string> hiddenFiles(const fs::path& dir) {
+  std::vector<std::string> hidden;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind('.', 0) == 0) hidden.push_back(e.path().string());
+  return hidden;
+}
+
+TEST_F(Cli, GenerateThenRunWritesEveryOutput) {
+  Outcome o = shearjam("generate --set system.particles=32 --set system.area_fraction=0.7 --out start.conf");
+  ASSERT_EQ(o.status, 0) << o.err;
+  ASSERT_TRUE(fs::exists(path("start.conf")));
+  const io::ConfigurationData start = io::readConfiguration(path("start.conf"));
+  ASSERT_EQ(start.radius.size(), 32u);
+
+  o = shearjam("run --set system.configuration=start.conf --set protocol.stage=1 --set protocol.max_strain=0.05 "
+               "--quiet --out run");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const fs::path run = path("run");
+  EXPECT_TRUE(o.err.empty()) << "--quiet printed: " << o.err;
+
+  // It started from the generated configuration, up to wrapping the positions into the box.
+  ASSERT_TRUE(fs::exists(run / "initial.conf"));
+  const io::ConfigurationData initial = io::readConfiguration(run / "initial.conf");
+  ASSERT_EQ(initial.radius.size(), start.radius.size());
+  EXPECT_EQ(initial.radius, start.radius);
+  EXPECT_DOUBLE_EQ(initial.Lx, start.Lx);
+  EXPECT_DOUBLE_EQ(initial.Ly, start.Ly);
+  for (std::size_t i = 0; i < start.position.size(); ++i) {
+    const double dx = std::remainder(initial.position[i].x - start.position[i].x, start.Lx);
+    const double dy = std::remainder(initial.position[i].y - start.position[i].y, start.Ly);
+    EXPECT_NEAR(dx, 0, 1e-9) << "particle " << i;
+    EXPECT_NEAR(dy, 0, 1e-9) << "particle " << i;
+  }
+
+  ASSERT_TRUE(fs::exists(run / "run.json"));
+  const io::JsonValue runJson = io::parseJson(readFile(run / "run.json"), "run.json");
+  EXPECT_EQ(runJson.at("particles").asNumber(), 32);
+
+  // summary.json
+  ASSERT_TRUE(fs::exists(run / "summary.json"));
+  const io::JsonValue summary = io::parseJson(readFile(run / "summary.json"), "summary.json");
+  const io::JsonValue& stages = summary.at("stages");
+  ASSERT_TRUE(stages.isArray());
+  ASSERT_EQ(stages.size(), 1u);
+  const io::JsonValue& s0 = stages[0];
+  for (const char* key : {"stress", "jammed", "strain", "Z", "Z_min", "sigma_xy_over_P", "rattlers", "max_overlap"})
+    expectMember(s0, key, "stages[0]");
+  EXPECT_EQ(s0.at("stress").asNumber(), 1);
+  EXPECT_LE(std::abs(s0.at("strain").asNumber()), 0.05 + 1e-9);
+  if (!s0.at("jammed").asBoolean()) {
+    EXPECT_NEAR(s0.at("strain").asNumber(), 0.05, 1e-6);  // the strain limit
+  }
+  expectMember(summary.at("solver"), "steps", "solver");
+  expectMember(summary.at("solver"), "factorizations", "solver");
+  EXPECT_GT(summary.at("solver").at("steps").asNumber(), 0);
+  expectMember(summary, "wall_seconds", "summary");
+  expectMember(summary, "peak_rss_mb", "summary");
+
+  // timeseries.tsv
+  ASSERT_TRUE(fs::exists(run / "timeseries.tsv"));
+  const io::TsvData t = io::readTsv(run / "timeseries.tsv");
+  for (const char* column : {"time", "strain", "shear_rate", "sigma_xy", "pressure", "stage", "contacts",
+                             "Z_nonrattler", "rattlers", "max_overlap", "max_nonaffine_velocity"})
+    EXPECT_TRUE(t.columnIndex(column).has_value()) << "timeseries.tsv has no column " << column;
+  ASSERT_FALSE(t.rows.empty());
+  const std::vector<double> stageColumn = t.column("stage");
+  for (std::size_t k = 0; k < stages.size(); ++k)
+    EXPECT_NE(std::find(stageColumn.begin(), stageColumn.end(), static_cast<double>(k)), stageColumn.end())
+        << "no time-series row for stage " << k;
+
+  // Snapshots
+  int xyz = 0, contacts = 0;
+  ASSERT_TRUE(fs::is_directory(run / "snapshots"));
+  for (const auto& e : fs::directory_iterator(run / "snapshots")) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 4 && name.substr(name.size() - 4) == ".xyz") ++xyz;
+    if (name.size() > 13 && name.substr(name.size() - 13) == ".contacts.tsv") ++contacts;
+  }
+  EXPECT_GE(xyz, 1);
+  EXPECT_GE(contacts, 1);
+
+  // Atomic outputs: no temporary (hidden) file is left behind.
+  EXPECT_EQ(hiddenFiles(run), std::vector<std::string>{});
+  EXPECT_EQ(hiddenFiles(run / "snapshots"), std::vector<std::string>{});
+
+  // analyse
+  o = shearjam("analyse run");
+  EXPECT_EQ(o.status, 0) << o.err;
+  ASSERT_TRUE(fs::exists(run / "analysis.json"));
+  const io::JsonValue analysis = io::parseJson(readFile(run / "analysis.json"), "analysis.json");
+  ASSERT_TRUE(analysis.isArray());
+  EXPECT_EQ(analysis.size(), static_cast<std::size_t>(contacts));
+  EXPECT_EQ(hiddenFiles(run), std::vector<std::string>{});
+}
+
+TEST_F(Cli, AnalyseOfANonRunIsRefused) {
+  Outcome o = shearjam("analyse /nonexistent");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("/nonexistent"), std::string::npos) << o.err;
+  fs::create_directories(path("empty"));
+  o = shearjam("analyse empty");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_FALSE(fs::exists(path("empty") / "analysis.json"));
+  o = shearjam("analyse");
+  EXPECT_EQ(o.status, 2);
+}
+
+TEST_F(Cli, SameSeedGivesIdenticalStages) {
+  const std::string args = "run --set system.particles=32 --set system.area_fraction=0.75 --set system.seed=3 "
+                           "--set protocol.stage=1 --set protocol.stage=-1 --set protocol.max_strain=0.03 --quiet ";
+  Outcome o = shearjam(args + "--out a");
+  ASSERT_EQ(o.status, 0) << o.err;
+  o = shearjam(args + "--out b");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const io::JsonValue a = io::parseJson(readFile(path("a") / "summary.json"), "a/summary.json");
+  const io::JsonValue b = io::parseJson(readFile(path("b") / "summary.json"), "b/summary.json");
+  ASSERT_EQ(a.at("stages").size(), 2u);
+  EXPECT_TRUE(a.at("stages") == b.at("stages")) << a.at("stages").dump(1) << "\n" << b.at("stages").dump(1);
+  EXPECT_EQ(a.at("stages").dump(1), b.at("stages").dump(1));
+  EXPECT_TRUE(a.at("solver") == b.at("solver"));
+  EXPECT_EQ(readFile(path("a") / "timeseries.tsv"), readFile(path("b") / "timeseries.tsv"));
+}
+
+// ------------------------------------------------------------------------------------------------
+// The shipped case files
+
+const std::vector<std::string>& shippedCases() {
+  static const std::vector<std::string> names{"reversal_phi077.ini", "sweep_area_fraction_mu_inf.ini",
+                                              "sweep_friction_phi080.ini", "frictionless.ini"};
+  return names;
+}
+
+TEST_F(Cli, ShippedCaseFilesParse) {
+  for (const std::string& name : shippedCases()) {
+    SCOPED_TRACE(name);
+    const fs::path file = sourceDir() / "cases" / name;
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const std::string text = readFile(file);
+    EXPECT_EQ(text.rfind('#', 0), 0u) << "a case file starts with a comment naming what it reproduces";
+    EXPECT_NE(text.find("Seto"), std::string::npos);
+    io::Case c = io::parseCaseFile(file.string(), app::caseSchema());  // throws on any problem
+    EXPECT_EQ(c.integer("system", "particles"), 1000) << "the paper's N";
+    EXPECT_EQ(c.real("protocol", "max_strain"), 5) << "the paper's gamma_max";
+    const std::vector<double> stages = c.reals("protocol", "stage");
+    ASSERT_FALSE(stages.empty());
+    EXPECT_EQ(stages[0], 1);
+    // Every sweep value of the comments parses as an override too.
+    if (name == "sweep_area_fraction_mu_inf.ini") {
+      EXPECT_EQ(c.real("system", "area_fraction"), 0.80);
+      EXPECT_TRUE(std::isinf(*c.offOrRealOrInfinity("effects", "friction")));
+      for (const char* phi : {"0.75", "0.86"})
+        for (const char* seed : {"1", "10"})
+          EXPECT_NO_THROW(io::parseCaseFile(file.string(), app::caseSchema(),
+                                            {std::string("system.area_fraction=") + phi, std::string("system.seed=") + seed}));
+    }
+    if (name == "sweep_friction_phi080.ini") {
+      EXPECT_EQ(c.real("system", "area_fraction"), 0.80);
+      for (const char* mu : {"0.1", "0.2", "0.5", "1", "inf"}) {
+        const io::Case m = io::parseCaseFile(file.string(), app::caseSchema(), {std::string("effects.friction=") + mu});
+        EXPECT_TRUE(m.offOrRealOrInfinity("effects", "friction").has_value()) << mu;
+      }
+    }
+    if (name == "reversal_phi077.ini") {
+      EXPECT_EQ(c.real("system", "area_fraction"), 0.77);
+      EXPECT_TRUE(std::isinf(*c.offOrRealOrInfinity("effects", "friction")));
+      EXPECT_EQ(stages, (std::vector<double>{1, -1, 0}));
+    }
+    if (name == "frictionless.ini") {
+      EXPECT_FALSE(c.offOrRealOrInfinity("effects", "friction").has_value());
+      EXPECT_FALSE(c.sectionEnabled("friction"));
+      EXPECT_GE(c.real("system", "area_fraction"), 0.8);
+    }
+  }
+}
+
+TEST_F(Cli, ShippedCaseFilesRun) {
+  for (const std::string& name : shippedCases()) {
+    SCOPED_TRACE(name);
+    const fs::path file = sourceDir() / "cases" / name;
+    const Outcome o = shearjam("run " + quoted(file.string()) +
+                               " --set system.particles=16 --set protocol.max_strain=0.001 --set protocol.stage=1"
+                               " --quiet --out " + quoted(name));
+    EXPECT_EQ(o.status, 0) << o.err;
+    EXPECT_TRUE(fs::exists(path(name) / "summary.json"));
+  }
+}
+
+}  // namespace
+}  // namespace shearjam
