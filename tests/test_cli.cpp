@@ -425,5 +425,34 @@ TEST_F(Cli, ShippedCaseFilesRun) {
   }
 }
 
+
+// A run killed mid-way (here: exiting like a killed process after 1800 steps, in the reversal
+// stage) and resumed from its checkpoint ends with the same summary as an uninterrupted run, up to
+// the integrator restart at the checkpoint (CVODE's history is not part of the checkpoint).
+TEST_F(Cli, KilledRunResumesToTheSameSummary) {
+  const std::string common = "run --quiet --set system.particles=64 --set system.area_fraction=0.82";
+  ASSERT_EQ(shearjam(common + " --out whole").status, 0);
+  const Outcome killed = shearjam(common + " --set output.checkpoint_seconds=1e-9 --abort-after-steps 1800 --out cut");
+  ASSERT_EQ(killed.status, 137) << killed.err;
+  ASSERT_FALSE(fs::exists(path("cut") / "summary.json"));
+  ASSERT_TRUE(fs::exists(path("cut") / "checkpoint.json"));
+  const Outcome resumed = shearjam("run --quiet --resume cut");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  const io::JsonValue a = io::parseJson(readFile(path("whole") / "summary.json")).at("stages");
+  const io::JsonValue b = io::parseJson(readFile(path("cut") / "summary.json")).at("stages");
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    SCOPED_TRACE("stage " + std::to_string(k));
+    EXPECT_EQ(a[k].at("jammed").asBoolean(), b[k].at("jammed").asBoolean());
+    // Restarting CVODE moves the jamming point within the integration tolerance: measured 1e-3
+    // relative on the strain here, and at most one contact in Z.
+    EXPECT_NEAR(b[k].at("strain").asNumber(), a[k].at("strain").asNumber(), 5e-3 * std::abs(a[k].at("strain").asNumber()));
+    EXPECT_NEAR(b[k].at("Z").asNumber(), a[k].at("Z").asNumber(), 2.0 * 2 / 50);
+  }
+  // The first stage ended before the cut: it is carried over exactly.
+  EXPECT_EQ(a[0], b[0]);
+}
+
 }  // namespace
 }  // namespace shearjam

@@ -25,6 +25,7 @@ CommandLine parseCommandLine(const std::vector<std::string>& args, const std::ve
       else if (flag == "--set") cl.overrides.push_back(takesValue(k, flag));
       else if (flag == "--out") cl.out = takesValue(k, flag);
       else if (flag == "--resume") cl.resume = takesValue(k, flag);
+      else if (flag == "--abort-after-steps") cl.abortAfterSteps = std::stol(takesValue(k, flag));
       else cl.positional.push_back(flag);  // a flag the command interprets itself (e.g. --schema)
     } else if (!cl.caseFile && a.size() > 4 && a.substr(a.size() - 4) == ".ini") {
       cl.caseFile = a;

@@ -4,7 +4,12 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
 
+#include "shearjam/app/CaseSchema.hpp"
+#include "shearjam/app/Checkpoint.hpp"
 #include "shearjam/app/CommandLine.hpp"
 #include "shearjam/app/Commands.hpp"
 #include "shearjam/app/ProgressReporter.hpp"
@@ -13,6 +18,7 @@
 #include "shearjam/app/RunSetup.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
+#include "shearjam/io/CaseParser.hpp"
 #include "shearjam/io/ConfigurationFile.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
 
@@ -21,7 +27,10 @@ namespace {
 
 const char* const kRunHelp =
     "usage: shearjam run [CASE.ini] [--set section.key=value ...] [--out DIR] [--quiet]\n"
-    "Runs CASE.ini (or the embedded default case) and writes its results into DIR (default: out).\n";
+    "       shearjam run --resume DIR [--quiet]\n"
+    "Runs CASE.ini (or the embedded default case) and writes its results into DIR (default: out);\n"
+    "--resume continues an interrupted run from DIR/checkpoint.json.\n"
+    "(--abort-after-steps N: for tests, exit like a killed process after N steps.)\n";
 
 io::JsonValue countersJson(const integrate::SolverCounters& c, long factorizations) {
   io::JsonValue s = io::JsonValue::object();
@@ -73,50 +82,114 @@ io::ConfigurationData configurationOf(const StressControlledModel& model, const 
   return d;
 }
 
+
+// A run being prepared: fresh from a case, or resumed from a checkpoint.
+struct PreparedRun {
+  std::unique_ptr<io::Case> theCase;
+  RunSetup setup;
+  std::unique_ptr<StressControlledModel> model;
+  ProtocolPosition start;
+  std::vector<StageResult> finished;
+  io::TsvTable rows{RunRecorder::timeSeriesColumns()};
+};
+
+PreparedRun prepareFresh(const CommandLine& cl, const std::filesystem::path& dir) {
+  PreparedRun p;
+  p.theCase = std::make_unique<io::Case>(loadCase(cl));  // every input error is raised here
+  p.setup = setupFromCase(*p.theCase);
+  p.setup.initial = makeInitialConfiguration(*p.theCase, p.setup.scene);  // reads a configuration file
+  std::filesystem::create_directories(dir);
+  p.model = std::make_unique<StressControlledModel>(p.setup.scene);
+  p.start.state = p.model->makeState(p.setup.initial.position, p.setup.initial.angle, p.setup.initial.strain);
+  p.start.stageStartStrain = p.setup.initial.strain;
+  io::writeConfiguration(dir / "initial.conf", configurationOf(*p.model, p.start.state));
+  return p;
+}
+
+PreparedRun prepareResume(const std::filesystem::path& dir) {
+  PreparedRun p;
+  std::ifstream in(dir / "run.json");
+  if (!in) throw InputError((dir / "run.json").string() + ": not a shearjam run folder (no run.json)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const io::JsonValue run = io::parseJson(ss.str(), (dir / "run.json").string());
+  p.theCase = std::make_unique<io::Case>(
+      io::parseCaseText(run.at("case").asString(), (dir / "run.json").string(), caseSchema()));
+  p.setup = setupFromCase(*p.theCase);
+  const io::ConfigurationData initial = io::readConfiguration(dir / "initial.conf");
+  p.setup.scene.lx = initial.Lx;
+  p.setup.scene.ly = initial.Ly;
+  p.setup.scene.radius = initial.radius;
+  const Checkpoint k = readCheckpoint(dir / "checkpoint.json");
+  p.model = std::make_unique<StressControlledModel>(p.setup.scene);
+  const Index n = static_cast<Index>(initial.radius.size());
+  if (static_cast<Index>(k.position.state.size()) != 3 * n + 1)
+    throw InputError((dir / "checkpoint.json").string() + ": particle count does not match initial.conf");
+  std::vector<Vec2> x(n);
+  std::vector<Real> angle(n);
+  for (Index i = 0; i < n; ++i) {
+    x[i] = {k.position.state[3 * i], k.position.state[3 * i + 1]};
+    angle[i] = k.position.state[3 * i + 2];
+  }
+  p.start = k.position;
+  p.start.state = p.model->makeState(x, angle, k.position.state.back());
+  p.model->restoreSprings(k.springs, p.start.state);
+  p.finished = k.finished;
+  // Keep the time-series rows up to the checkpoint; later ones are recomputed.
+  const io::TsvData old = io::readTsv(dir / "timeseries.tsv");
+  const std::size_t timeColumn = old.columnIndex("time").value_or(0);
+  for (const auto& row : old.rows)
+    if (row[timeColumn] <= k.position.time) p.rows.addRow(row);
+  return p;
+}
+
 }  // namespace
 
 int runCommand(const std::vector<std::string>& args) {
-  const CommandLine cl = parseCommandLine(args, {"--set", "--out", "--quiet", "--resume"});
+  const CommandLine cl = parseCommandLine(args, {"--set", "--out", "--quiet", "--resume", "--abort-after-steps"});
   if (cl.help) {
     std::fputs(kRunHelp, stdout);
     return 0;
   }
-  if (cl.resume) throw InputError("--resume: resuming from a checkpoint is not implemented yet");
   if (!cl.positional.empty()) throw InputError("run: unexpected argument '" + cl.positional[0] + "'");
+  if (cl.resume && (cl.caseFile || !cl.overrides.empty() || cl.out))
+    throw InputError("--resume DIR continues the run in DIR with its own case: give no case file, --set or --out");
   const auto wallStart = std::chrono::steady_clock::now();
-  const io::Case theCase = loadCase(cl);  // every input error is raised here, before any work
-  RunSetup setup = setupFromCase(theCase);
-  const std::filesystem::path dir = cl.out.value_or("out");
-  std::filesystem::create_directories(dir);
-
-  setup.initial = makeInitialConfiguration(theCase, setup.scene);
-  StressControlledModel model(setup.scene);
+  const std::filesystem::path dir = cl.resume ? *cl.resume : cl.out.value_or("out");
+  PreparedRun p = cl.resume ? prepareResume(dir) : prepareFresh(cl, dir);
+  RunSetup& setup = p.setup;
+  StressControlledModel& model = *p.model;
   if (setup.positionTolerance > 0) model.tolerances().position = model.tolerances().angle = setup.positionTolerance;
-  const std::vector<Real> y0 = model.makeState(setup.initial.position, setup.initial.angle, setup.initial.strain);
-  io::writeConfiguration(dir / "initial.conf", configurationOf(model, y0));
 
   io::JsonValue run = io::JsonValue::object();
-  run.set("case", theCase.toIni());
-  run.set("case_source", theCase.sourceName());
+  run.set("case", p.theCase->toIni());
+  run.set("case_source", std::filesystem::absolute(p.theCase->sourceName()).string());
   run.set("versions", versionsJson());
-  run.set("seed", static_cast<double>(theCase.integer("system", "seed")));
+  run.set("seed", static_cast<double>(p.theCase->integer("system", "seed")));
   run.set("host", hostName());
   run.set("particles", static_cast<double>(setup.scene.radius.size()));
-  run.set("box", io::JsonValue::array());
+  io::JsonValue box = io::JsonValue::array();
+  box.append(setup.scene.lx);
+  box.append(setup.scene.ly);
+  run.set("box", box);
   run.set("initial_max_overlap", setup.initial.maxOverlap);
+  if (cl.resume) run.set("resumed_from_time", p.start.time);
   io::writeFileAtomically(dir / "run.json", run.dump(1));
 
   ShearProtocol protocol(model, setup.integrator, setup.plan);
   RunRecorder recorder(dir, model, setup.output.snapshotStrain);
+  recorder.restoreTable(p.rows);
   protocol.addObserver(recorder);
+  CheckpointWriter checkpoints(dir, protocol, model, recorder, setup.output.checkpointSeconds,
+                               cl.abortAfterSteps.value_or(0));
+  protocol.addObserver(checkpoints);
   ProgressReporter progress(setup.plan.maxStageStrain, static_cast<int>(setup.plan.stresses.size()));
   if (!cl.quiet) protocol.addObserver(progress);
 
   ProtocolResult result;
   try {
-    result = protocol.run(y0);
-  } catch (const NumericalError& e) {
-    const ProtocolPosition& at = protocol.position();
+    result = protocol.resume(p.start, p.finished);
+  } catch (const NumericalError& e) {    const ProtocolPosition& at = protocol.position();
     recorder.flush();
     io::writeConfiguration(dir / "last_good.conf", configurationOf(model, at.state));
     io::JsonValue f = io::JsonValue::object();
@@ -144,7 +217,7 @@ int runCommand(const std::vector<std::string>& args) {
                  (dir / "last_good.conf").c_str());
     return 3;
   }
-  recorder.flush();
+  checkpoints.write();
   io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   io::JsonValue summary = io::JsonValue::object();

@@ -101,6 +101,28 @@ std::vector<Real> StressControlledModel::resizeState(const std::vector<Real>& y)
   return out;
 }
 
+std::vector<StressControlledModel::SpringRecord> StressControlledModel::springRecords(const Real* y) const {
+  std::vector<SpringRecord> out;
+  for (Index slot = 0; slot < layout_.springCapacity; ++slot) {
+    const PairIndex owner = slots_.owner(slot);
+    if (owner.i >= 0) out.push_back({owner, y[layout_.spring(slot)], modes_[slot]});
+  }
+  return out;
+}
+
+void StressControlledModel::restoreSprings(const std::vector<SpringRecord>& records, std::vector<Real>& y) {
+  const auto& pairs = pairList_->pairs();
+  for (const SpringRecord& r : records) {
+    const auto it = std::lower_bound(pairs.begin(), pairs.end(), r.pair);
+    if (it == pairs.end() || !(*it == r.pair)) continue;
+    const Index slot = slots_.slotOf()[it - pairs.begin()];
+    if (slot < 0) continue;
+    y[layout_.spring(slot)] = r.value;
+    modes_[slot] = r.mode;
+  }
+  invalidate();
+}
+
 Real StressControlledModel::springValue(const Real* y, std::size_t pairIndex) const {
   if (!friction_) return 0;
   const Index slot = slots_.slotOf()[pairIndex];

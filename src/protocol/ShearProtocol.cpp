@@ -29,15 +29,16 @@ ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<S
   integrate::CvodeIntegrator integrator(model_, settings_);
   integrator_ = &integrator;
   ProtocolResult result;
-  result.stages = std::move(done);
+  finished_ = std::move(done);
   bool fresh = true;
   for (; position_.stage < static_cast<int>(plan_.stresses.size()); ++position_.stage) {
-    result.stages.push_back(runStage(integrator, fresh));
+    finished_.push_back(runStage(integrator, fresh));
     fresh = false;
     position_.stageStartStrain = position_.state[model_.layout().strain()];
     position_.stageStartTime = position_.time;
     position_.Zmin = 1e300;
   }
+  result.stages = finished_;
   result.counters = integrator.counters();
   result.factorizations = model_.factorizations();
   result.pairListBuilds = model_.pairListBuilds();

@@ -13,6 +13,7 @@ struct CommandLine {
   std::vector<std::string> overrides;
   std::optional<std::string> out;
   std::optional<std::string> resume;
+  std::optional<long> abortAfterSteps;
   bool quiet = false;
   bool help = false;
   std::vector<std::string> positional;  // beyond the case file (analyse DIR)

@@ -74,6 +74,17 @@ class StressControlledModel final : public integrate::OdeSystem {
   // just inside it) and the caller restarts the integrator from y.
   bool applySpringRoots(const std::vector<int>& rootsFound, std::vector<Real>& y);
 
+  // The springs of y by pair (for checkpoints): spring value and mode of every slot that has an owner.
+  struct SpringRecord {
+    PairIndex pair;
+    Real value = 0;
+    SpringMode mode = SpringMode::Stick;
+  };
+  std::vector<SpringRecord> springRecords(const Real* y) const;
+  // Put recorded springs into y (a state of this model's current layout); pairs that are not
+  // listed any more are dropped (their springs had relaxed far out of contact).
+  void restoreSprings(const std::vector<SpringRecord>& records, std::vector<Real>& y);
+
   // When the spring capacity ran out at a rebuild: the grown state to restart from (size changes).
   bool needsResize() const { return needsResize_; }
   std::vector<Real> resizeState(const std::vector<Real>& y);

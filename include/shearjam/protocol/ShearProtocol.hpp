@@ -72,6 +72,8 @@ class ShearProtocol {
 
   // The last accepted position (for checkpoints and for diagnostics after a failure).
   const ProtocolPosition& position() const { return position_; }
+  // The stages finished so far (for checkpoints).
+  const std::vector<StageResult>& finishedStages() const { return finished_; }
 
  private:
   StageResult runStage(integrate::CvodeIntegrator& integrator, bool fresh);
@@ -82,6 +84,7 @@ class ShearProtocol {
   StagePlan plan_;
   std::vector<ProtocolObserver*> observers_;
   ProtocolPosition position_;
+  std::vector<StageResult> finished_;
   const integrate::CvodeIntegrator* integrator_ = nullptr;  // the one running, for counters
 };
 
