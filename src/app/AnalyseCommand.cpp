@@ -6,10 +6,12 @@
 #include <sstream>
 
 #include "shearjam/analysis/Rattlers.hpp"
+#include "shearjam/app/CaseSchema.hpp"
 #include "shearjam/app/CommandLine.hpp"
 #include "shearjam/app/Commands.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
+#include "shearjam/io/CaseParser.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/io/TsvTable.hpp"
 
@@ -30,7 +32,10 @@ int analyseCommand(const std::vector<std::string>& args) {
   ss << in.rdbuf();
   const io::JsonValue run = io::parseJson(ss.str(), runJson.string());
   const int particles = static_cast<int>(run.at("particles").asNumber());
-  const bool frictional = run.at("case").asString().find("friction = off") == std::string::npos;
+  const io::Case c = io::parseCaseText(run.at("case").asString(), runJson.string(), caseSchema());
+  const bool frictional = c.offOrRealOrInfinity("effects", "friction").has_value();
+  if (!std::filesystem::is_directory(dir / "snapshots"))
+    throw InputError(dir.string() + ": the run has no snapshots/ folder to analyse");
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir / "snapshots"))
     if (e.path().string().size() > 13 && e.path().string().rfind(".contacts.tsv") == e.path().string().size() - 13)

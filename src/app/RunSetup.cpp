@@ -48,7 +48,12 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
   InitialConfiguration init;
   const std::string file = c.path("system", "configuration").string();
   if (!file.empty()) {
-    const io::ConfigurationData d = io::readConfiguration(file);
+    io::ConfigurationData d;
+    try {
+      d = io::readConfiguration(file);
+    } catch (const InputError& e) {
+      throw InputError(c.sourceName() + ": [system] configuration: " + e.what());
+    }
     scene.lx = d.Lx;
     scene.ly = d.Ly;
     scene.radius = d.radius;
