@@ -1,5 +1,7 @@
 #include "shearjam/app/Checkpoint.hpp"
 
+#include "shearjam/app/ResultJson.hpp"
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -14,38 +16,6 @@ io::JsonValue numbers(const std::vector<Real>& v) {
   io::JsonValue a = io::JsonValue::array();
   for (Real x : v) a.append(x);
   return a;
-}
-
-io::JsonValue stageJson(const StageResult& r) {
-  io::JsonValue s = io::JsonValue::object();
-  s.set("stress", r.stress);
-  s.set("end", static_cast<int>(r.end));
-  s.set("strain", r.strain);
-  s.set("time", r.time);
-  s.set("duration", r.duration);
-  s.set("Z", r.Z);
-  s.set("Z_min", r.Zmin);
-  s.set("sigma_xy_over_P", r.sigmaXYoverP);
-  s.set("rattlers", r.rattlers);
-  s.set("max_overlap", r.maxOverlap);
-  s.set("steps", r.steps);
-  return s;
-}
-
-StageResult stageFrom(const io::JsonValue& s) {
-  StageResult r;
-  r.stress = s.at("stress").asNumber();
-  r.end = static_cast<StageEnd>(static_cast<int>(s.at("end").asNumber()));
-  r.strain = s.at("strain").asNumber();
-  r.time = s.at("time").asNumber();
-  r.duration = s.at("duration").asNumber();
-  r.Z = s.at("Z").asNumber();
-  r.Zmin = s.at("Z_min").asNumber();
-  r.sigmaXYoverP = s.at("sigma_xy_over_P").asNumber();
-  r.rattlers = static_cast<int>(s.at("rattlers").asNumber());
-  r.maxOverlap = s.at("max_overlap").asNumber();
-  r.steps = static_cast<long>(s.at("steps").asNumber());
-  return r;
 }
 
 }  // namespace
@@ -73,7 +43,7 @@ io::JsonValue checkpointJson(const ShearProtocol& protocol, const StressControll
   }
   c.set("springs", springs);
   io::JsonValue stages = io::JsonValue::array();
-  for (const StageResult& r : protocol.finishedStages()) stages.append(stageJson(r));
+  for (const StageResult& r : protocol.finishedStages()) stages.append(stageResultJson(r));
   c.set("finished_stages", stages);
   return c;
 }
@@ -99,7 +69,7 @@ Checkpoint readCheckpoint(const std::filesystem::path& file) {
                          springs[s][2].asNumber(),
                          springs[s][3].asNumber() != 0 ? SpringMode::Slide : SpringMode::Stick});
   const io::JsonValue& stages = c.at("finished_stages");
-  for (std::size_t s = 0; s < stages.size(); ++s) k.finished.push_back(stageFrom(stages[s]));
+  for (std::size_t s = 0; s < stages.size(); ++s) k.finished.push_back(stageResultFromJson(stages[s]));
   return k;
 }
 

@@ -13,6 +13,7 @@
 #include "shearjam/app/CommandLine.hpp"
 #include "shearjam/app/Commands.hpp"
 #include "shearjam/app/ProgressReporter.hpp"
+#include "shearjam/app/ResultJson.hpp"
 #include "shearjam/app/RunMetadata.hpp"
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/app/RunSetup.hpp"
@@ -32,39 +33,9 @@ const char* const kRunHelp =
     "--resume continues an interrupted run from DIR/checkpoint.json.\n"
     "(--abort-after-steps N: for tests, exit like a killed process after N steps.)\n";
 
-io::JsonValue countersJson(const integrate::SolverCounters& c, long factorizations) {
-  io::JsonValue s = io::JsonValue::object();
-  s.set("steps", c.steps);
-  s.set("rhs_evals", c.rhs_evals);
-  s.set("linear_setups", c.linear_setups);
-  s.set("factorizations", factorizations);
-  s.set("nonlinear_iterations", c.nonlinear_iterations);
-  s.set("nonlinear_failures", c.nonlinear_failures);
-  s.set("error_test_failures", c.error_test_failures);
-  s.set("root_evals", c.root_evals);
-  s.set("restarts", c.restarts);
-  s.set("jacobian_evals", c.jacobian_evals);
-  return s;
-}
-
 io::JsonValue stagesJson(const std::vector<StageResult>& stages) {
   io::JsonValue a = io::JsonValue::array();
-  for (const StageResult& r : stages) {
-    io::JsonValue s = io::JsonValue::object();
-    s.set("stress", r.stress);
-    s.set("jammed", r.jammed());
-    s.set("end", r.jammed() ? "jammed" : (r.end == StageEnd::StrainLimit ? "strain_limit" : "time_limit"));
-    s.set("strain", r.strain);
-    s.set("time", r.time);
-    s.set("duration", r.duration);
-    s.set("Z", r.Z);
-    s.set("Z_min", r.Zmin);
-    s.set("sigma_xy_over_P", r.sigmaXYoverP);
-    s.set("rattlers", r.rattlers);
-    s.set("max_overlap", r.maxOverlap);
-    s.set("steps", r.steps);
-    a.append(s);
-  }
+  for (const StageResult& r : stages) a.append(stageResultJson(r));
   return a;
 }
 
