@@ -454,5 +454,25 @@ TEST_F(Cli, KilledRunResumesToTheSameSummary) {
   EXPECT_EQ(a[0], b[0]);
 }
 
+
+// A numerical failure (here the step budget running out) writes a diagnostic and the last good
+// state, keeps the time series so far, exits with status 3 and leaves no partial file.
+TEST_F(Cli, NumericalFailureWritesDiagnosticAndLastGoodState) {
+  const Outcome o = shearjam("run --quiet --set system.particles=32 --set system.area_fraction=0.8 "
+                             "--set integrator.max_steps=40 --out out");
+  EXPECT_EQ(o.status, 3) << o.err;
+  EXPECT_NE(o.err.find("integrator.max_steps"), std::string::npos) << o.err;
+  const io::JsonValue f = io::parseJson(readFile(path("out") / "failure.json"));
+  EXPECT_NE(f.at("error").asString().find("step budget"), std::string::npos);
+  EXPECT_GT(f.at("time").asNumber(), 0);
+  EXPECT_EQ(f.at("stage").asNumber(), 0);
+  EXPECT_TRUE(f.find("strain") && f.find("worst_particle"));
+  EXPECT_TRUE(fs::exists(path("out") / "last_good.conf"));
+  EXPECT_TRUE(fs::exists(path("out") / "timeseries.tsv"));
+  EXPECT_FALSE(fs::exists(path("out") / "summary.json"));
+  for (const auto& e : fs::recursive_directory_iterator(path("out")))
+    EXPECT_NE(e.path().filename().string()[0], '.') << "temporary left behind: " << e.path();
+}
+
 }  // namespace
 }  // namespace shearjam

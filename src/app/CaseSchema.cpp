@@ -108,6 +108,8 @@ io::Schema build() {
   s.add(real("integrator", "rtol", "", "1e-4", 1e-14, 0.1, "relative tolerance"));
   s.add(integer("integrator", "max_order", "5", 1, 5, "largest BDF order"));
   s.add(integer("integrator", "max_nonlinear_iterations", "6", 1, 50, "Newton iterations per step before a failure"));
+  s.add(integer("integrator", "max_steps", "100000000", 1, 1e15,
+                "integrator steps allowed in the whole run; running out is a failure (diagnostic, exit 3)"));
   s.add(real("integrator", "atol_position", "a", "0", 0, 1, "absolute tolerance of positions; 0: 1e-3 / k_n"));
 
   s.add(real("output", "sample_strain", "", "0.01", 0, 10, "a time-series row at least every this much strain", true));

@@ -30,6 +30,7 @@ RunSetup setupFromCase(const io::Case& c) {
   s.integrator.maxOrder = static_cast<int>(c.integer("integrator", "max_order"));
   s.integrator.maxNonlinearIterations = static_cast<int>(c.integer("integrator", "max_nonlinear_iterations"));
   s.positionTolerance = c.real("integrator", "atol_position");
+  s.plan.maxSteps = static_cast<long>(c.integer("integrator", "max_steps"));
 
   s.plan.stresses = c.reals("protocol", "stage");
   if (s.plan.stresses.empty()) s.plan.stresses = {1, -1, 0};

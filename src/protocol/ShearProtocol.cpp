@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shearjam/core/Errors.hpp"
 #include "shearjam/integrate/CvodeIntegrator.hpp"
 
 namespace shearjam {
@@ -78,6 +79,10 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
   const Real tStop = position_.stageStartTime + plan_.maxStageTime;
   bool ended = false;
   while (!ended) {
+    if (integrator.counters().steps >= plan_.maxSteps)
+      throw NumericalError("the step budget of " + std::to_string(plan_.maxSteps) +
+                           " integrator steps (integrator.max_steps) is used up at t = " +
+                           std::to_string(position_.time));
     const integrate::CvodeIntegrator::StepResult step = integrator.step(tStop);
     ++r.steps;
     position_.time = step.t;

@@ -15,6 +15,7 @@ struct StagePlan {
   Real rateThreshold = 1e-8;             // ... and |gdot| below this (gdot0)
   Real sampleStrain = 0.01;              // a time-series row at least every this much strain
   int sampleSteps = 20;                  // ... or every this many steps (log-spaced near jamming)
+  long maxSteps = 100'000'000;           // integrator steps allowed in the whole run: more is a failure
 };
 
 // How a stage ended.
