@@ -100,4 +100,10 @@ void CheckpointWriter::onStep(int, Real, Real, Real, long) {
   if (abortAfterSteps_ > 0 && steps_ >= abortAfterSteps_) std::_Exit(137);
 }
 
+std::vector<ParameterDecl> checkpointParameters() {
+  return {realParameter("output", "checkpoint_seconds", "s", "300", 0, 1e9,
+                        "write a checkpoint every this many seconds (and at the end); shearjam run --resume DIR continues",
+                        true)};
+}
+
 }  // namespace shearjam::app

@@ -105,4 +105,8 @@ void RunRecorder::writeSnapshot(const Sample& s, const std::string& label) {
   io::writeFileAtomically(dir_ / "snapshots" / (std::string(name) + ".contacts.tsv"), text);
 }
 
+std::vector<ParameterDecl> recorderParameters() {
+  return {realParameter("output", "snapshot_strain", "", "0", 0, 1e6, "an extra snapshot every this much strain (0: none)")};
+}
+
 }  // namespace shearjam::app

@@ -376,4 +376,8 @@ integrate::StepRequest StressControlledModel::afterStep(Real, const Real* y) {
 
 long StressControlledModel::factorizations() const { return rhsFactorizations_ + newton_->factorizations(); }
 
+std::vector<ParameterDecl> toleranceParameters() {
+  return {realParameter("integrator", "atol_position", "a", "0", 0, 1, "absolute tolerance of positions; 0: 1e-3 / k_n")};
+}
+
 }  // namespace shearjam

@@ -111,4 +111,8 @@ Real NeighbourList::skinUsed(const std::vector<Vec2>& x, Real strain) const {
   return (2 * std::sqrt(maxD2) + maxListDistance_ * std::abs(dgamma)) / skin_;
 }
 
+std::vector<ParameterDecl> pairListParameters() {
+  return {realParameter("system", "skin", "a", "0.5", 0.05, 5, "pair-list skin", true)};
+}
+
 }  // namespace shearjam

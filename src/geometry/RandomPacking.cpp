@@ -100,4 +100,11 @@ void relaxOverlaps(Packing& p, const PackingSettings& s) {
   p.iterations = it;
 }
 
+std::vector<ParameterDecl> packingParameters() {
+  return {integerParameter("system", "particles", "500", 2, 1e7, "number of discs (N_small/N_large = size_ratio^2)"),
+          realParameter("system", "area_fraction", "", "0.77", 0, 0.95, "phi = sum pi a_i^2 / (L_x L_y)", true),
+          realParameter("system", "size_ratio", "a", "1.4", 1, 10, "radius of the large discs (small = 1)"),
+          integerParameter("system", "seed", "1", 0, 4294967295.0, "seed of the random initial configuration")};
+}
+
 }  // namespace shearjam

@@ -99,4 +99,10 @@ PairStresslets Lubrication::strainStresslet(const PairGeometry& g, const Resista
   return {S[0], S[1]};
 }
 
+std::vector<ParameterDecl> lubricationParameters() {
+  return {realParameter("lubrication", "regularisation", "", "1e-3", 0, 1, "delta in 1/(xi + delta)", true),
+          realParameter("lubrication", "cutoff", "", "0.5", 0, 10,
+                        "reduced gap xi_c beyond which pairs do not interact", true)};
+}
+
 }  // namespace shearjam

@@ -18,4 +18,10 @@ Eigen::Matrix2d NormalContact::forceJacobian(const PairGeometry& g) const {
   return J;
 }
 
+std::vector<ParameterDecl> normalContactParameters() {
+  return {realParameter("contact", "normal_stiffness", "F0/a", "2000", 0, 1e9,
+                        "k_n; 2000 keeps the largest overlap below 2% of a for phi <= 0.84 (docs/performance.md)",
+                        true)};
+}
+
 }  // namespace shearjam

@@ -63,4 +63,13 @@ Real TangentialSpring::springRate(SpringMode mode, Real s, Real vt, Real coneRat
   return s >= 0 ? coneRate : -coneRate;
 }
 
+std::vector<ParameterDecl> tangentialSpringParameters() {
+  return {realParameter("friction", "tangential_stiffness", "F0/a", "0", 0, 1e9, "k_t; 0 means 0.5 k_n"),
+          realParameter("friction", "relaxation_time", "t0", "1e-3", 0, 1,
+                        "out of contact a spring relaxes as ds/dt = -s/tau", true),
+          realParameter("friction", "engagement_overlap", "a", "2e-4", 0, 0.1,
+                        "mu = inf only: the spring force engages linearly over this overlap (0: a jump at contact "
+                        "break)")};
+}
+
 }  // namespace shearjam

@@ -1,6 +1,7 @@
 #pragma once
-// Every case-file key of shearjam, declared once: name, type, unit, default, range, help. The
-// parser, the validation, `shearjam case --schema` and docs/case-file.md all come from here.
+// The case-file schema: the sections and the [effects] switches are declared here, every other key
+// by the component that owns it (name, type, unit, default, range, help, declared once). The
+// parser, the validation, `shearjam case --schema` and docs/case-file.md all come from it.
 #include "shearjam/io/Schema.hpp"
 
 namespace shearjam::app {

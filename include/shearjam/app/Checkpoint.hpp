@@ -2,6 +2,7 @@
 // Checkpoints: where the protocol is (stage, time, full ODE state), the springs by pair and the
 // finished stages, written atomically to DIR/checkpoint.json every output.checkpoint_seconds and
 // at the end of every stage; `shearjam run --resume DIR` continues from it.
+#include "shearjam/core/ParameterDecl.hpp"
 #include <chrono>
 #include <filesystem>
 
@@ -37,5 +38,8 @@ class CheckpointWriter final : public ProtocolObserver {
   long abortAfterSteps_, steps_ = 0;
   std::chrono::steady_clock::time_point last_;
 };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> checkpointParameters();
 
 }  // namespace shearjam::app

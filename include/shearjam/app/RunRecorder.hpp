@@ -2,6 +2,7 @@
 // Writes a run's results into its output folder as they happen: timeseries.tsv, snapshots in
 // extended XYZ with a contacts file each, and summary.json at the end. Every file is written
 // atomically (temporary, then rename), so a finished result is never lost or half written.
+#include "shearjam/core/ParameterDecl.hpp"
 #include <filesystem>
 #include <vector>
 
@@ -33,5 +34,8 @@ class RunRecorder final : public ProtocolObserver {
   int snapshots_ = 0;
   io::TsvTable table_;
 };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> recorderParameters();
 
 }  // namespace shearjam::app

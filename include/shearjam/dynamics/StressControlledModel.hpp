@@ -3,6 +3,7 @@
 // 15326 (2015)). Per configuration: assemble R from the active terms, factorise it once, solve for
 // the rate-independent and unit-rate velocities, fix gdot from the imposed stress, and return the
 // state rates. It owns the state layout (positions | springs | strain) and never sees a time step.
+#include "shearjam/core/ParameterDecl.hpp"
 #include <memory>
 #include <optional>
 #include <vector>
@@ -136,5 +137,8 @@ class StressControlledModel final : public integrate::OdeSystem {
   long rhsFactorizations_ = 0;
   long slipSwitches_ = 0;
 };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> toleranceParameters();
 
 }  // namespace shearjam

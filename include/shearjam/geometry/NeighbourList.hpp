@@ -2,6 +2,7 @@
 // Verlet pair list with a skin, built through a cell list that is correct across the sheared
 // (Lees–Edwards) boundary. A pair (i, j), i < j, is listed while its surface gap is below
 // rangeFactor * abar + skin, so every pair that can interact before the next rebuild is in it.
+#include "shearjam/core/ParameterDecl.hpp"
 #include <vector>
 
 #include "shearjam/geometry/LeesEdwardsBox.hpp"
@@ -47,5 +48,8 @@ class NeighbourList {
   Real referenceStrain_ = 0;
   long builds_ = 0;
 };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> pairListParameters();
 
 }  // namespace shearjam

@@ -2,6 +2,7 @@
 // Initial configurations (model.md §8): bidisperse discs placed uniformly at random (seeded), then
 // overlaps relaxed by overdamped soft repulsion without shear, here minimised with FIRE (Bitzek et
 // al., PRL 97, 170201 (2006)) on the harmonic overlap energy sum_pairs d^2 / 2.
+#include "shearjam/core/ParameterDecl.hpp"
 #include <vector>
 
 #include "shearjam/core/Vec2.hpp"
@@ -34,5 +35,8 @@ inline Packing makeRandomPacking(const PackingSettings& s) {
   relaxOverlaps(p, s);
   return p;
 }
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> packingParameters();
 
 }  // namespace shearjam

@@ -1,6 +1,7 @@
 #pragma once
 // Options for CvodeIntegrator. Defaults follow CVODE's own where CVODE has one; maxSteps does not:
 // CVODE's default of 500 steps per call is far too low for this model (numerics.md, "Tolerances").
+#include "shearjam/core/ParameterDecl.hpp"
 #include "shearjam/core/Types.hpp"
 
 namespace shearjam::integrate {
@@ -25,5 +26,8 @@ struct IntegratorSettings {
   int maxConvergenceFailures = 10;
   int maxErrorTestFailures = 7;
 };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> integratorParameters();
 
 }  // namespace shearjam::integrate

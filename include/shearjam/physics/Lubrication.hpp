@@ -1,6 +1,7 @@
 #pragma once
 // Regularised pairwise lubrication, model.md §3 (Mari et al., J. Rheol. 58, 1693 (2014), with the
 // gap functions shifted to vanish at the cutoff so that R is continuous in the positions).
+#include "shearjam/core/ParameterDecl.hpp"
 #include "shearjam/core/SymTensor2.hpp"
 #include "shearjam/physics/PairGeometry.hpp"
 #include "shearjam/physics/PairVectors.hpp"
@@ -43,5 +44,8 @@ class Lubrication {
  private:
   LubricationParameters p_;
 };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> lubricationParameters();
 
 }  // namespace shearjam

@@ -1,6 +1,7 @@
 #pragma once
 // Soft-constraint normal contact, model.md §4: F_n = k_n d for an overlap d = -h > 0; on i it acts
 // as -F_n n, on j as +F_n n (Mari et al., J. Rheol. 58, 1693 (2014), Sec. II).
+#include "shearjam/core/ParameterDecl.hpp"
 #include <Eigen/Core>
 
 #include "shearjam/physics/PairGeometry.hpp"
@@ -27,5 +28,8 @@ class NormalContact {
  private:
   NormalContactParameters p_;
 };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> normalContactParameters();
 
 }  // namespace shearjam

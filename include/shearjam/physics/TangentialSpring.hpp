@@ -2,6 +2,7 @@
 // Tangential spring with a Coulomb cap, model.md §4 (Luding, Granular Matter 10, 235 (2008); in 2D
 // the spring is one scalar s along t). Force on i: +k_t s t, on j: -k_t s t; torques a_i k_t s and
 // a_j k_t s. The spring history s is ODE state; this class only evaluates laws of it.
+#include "shearjam/core/ParameterDecl.hpp"
 #include <Eigen/Core>
 #include <limits>
 
@@ -67,5 +68,8 @@ class TangentialSpring {
   TangentialSpringParameters p_;
   Real boxHeight_;
 };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> tangentialSpringParameters();
 
 }  // namespace shearjam

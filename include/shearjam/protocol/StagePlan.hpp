@@ -1,6 +1,7 @@
 #pragma once
 // The stress programme (model.md §7): a sequence of imposed shear stresses, each held until the
 // suspension jams or the stage's strain reaches its limit.
+#include "shearjam/core/ParameterDecl.hpp"
 #include <vector>
 
 #include "shearjam/core/Types.hpp"
@@ -20,5 +21,8 @@ struct StagePlan {
 
 // How a stage ended.
 enum class StageEnd { Jammed, StrainLimit, TimeLimit };
+
+// The case-file keys this component owns (see docs/case-file.md).
+std::vector<ParameterDecl> stagePlanParameters();
 
 }  // namespace shearjam
