@@ -82,9 +82,9 @@ const io::Schema& caseSchema() {
 }
 
 const char* const kDefaultCase = R"(# Default case: the paper's stress-reversal test (Seto et al. 2019, Fig. 2)
-# at phi = 0.77 with mu = infinity, sized to finish in about two minutes on a laptop core.
+# at phi = 0.77 with mu = infinity, N = 128, sized to finish in about a minute on one core.
 [system]
-particles = 160
+particles = 128
 area_fraction = 0.77
 seed = 1
 
