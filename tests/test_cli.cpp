@@ -467,6 +467,8 @@ TEST_F(Cli, NumericalFailureWritesDiagnosticAndLastGoodState) {
   EXPECT_GT(f.at("time").asNumber(), 0);
   EXPECT_EQ(f.at("stage").asNumber(), 0);
   EXPECT_TRUE(f.find("strain") && f.find("worst_particle"));
+  EXPECT_TRUE(f.at("finished_stages").isArray());
+  EXPECT_TRUE(fs::exists(path("out") / "checkpoint.json"));
   EXPECT_TRUE(fs::exists(path("out") / "last_good.conf"));
   EXPECT_TRUE(fs::exists(path("out") / "timeseries.tsv"));
   EXPECT_FALSE(fs::exists(path("out") / "summary.json"));

@@ -181,6 +181,9 @@ int runCommand(const std::vector<std::string>& args) {
     f.set("worst_particle", static_cast<double>(worstParticle));
     f.set("worst_particle_speed", worst);
     f.set("last_good_configuration", "last_good.conf");
+    // The stages finished before the failure are results: keep them (and a checkpoint to resume).
+    f.set("finished_stages", stagesJson(protocol.finishedStages()));
+    checkpoints.write();
     io::writeFileAtomically(dir / "failure.json", f.dump(1));
     std::fprintf(stderr, "shearjam: numerical failure in stage %d at t = %g, strain %g: %s\n"
                          "  diagnostic in %s, last good state in %s\n",
