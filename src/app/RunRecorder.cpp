@@ -93,9 +93,11 @@ void RunRecorder::writeSnapshot(const Sample& s, const std::string& label) {
     const PairGeometry& g = e.pairs[k];
     if (g.gap >= 0) continue;
     const Real fn = model_.contact()->normalForce(g);
-    Real ft = 0;
-    if (const auto& fr = model_.friction()) ft = fr->force(g, model_.springValue(e.state.data(), k))(0) * g.t.x +
-                                                 fr->force(g, model_.springValue(e.state.data(), k))(1) * g.t.y;
+    Real ft = 0;  // along t, on i
+    if (const auto& fr = model_.friction()) {
+      const PairVector f = fr->force(g, model_.springValue(e.state.data(), k));
+      ft = f(0) * g.t.x + f(1) * g.t.y;
+    }
     char line[256];
     std::snprintf(line, sizeof line, "%d\t%d\t%.10g\t%.10g\t%.10g\t%.10g\t%d\n", g.i, g.j, g.n.x, g.n.y, fn, ft,
                   s.count.contactRemoved[c] ? 1 : 0);
