@@ -29,6 +29,8 @@ RunSetup setupFromCase(const io::Case& c) {
   s.integrator.rtol = c.real("integrator", "rtol");
   s.integrator.maxOrder = static_cast<int>(c.integer("integrator", "max_order"));
   s.integrator.maxNonlinearIterations = static_cast<int>(c.integer("integrator", "max_nonlinear_iterations"));
+  s.integrator.deltaGammaMaxSetup = c.real("integrator", "delta_gamma_setup");
+  s.integrator.setupFrequency = c.integer("integrator", "setup_frequency");
   s.positionTolerance = c.real("integrator", "atol_position");
   s.plan.maxSteps = static_cast<long>(c.integer("integrator", "max_steps"));
 

@@ -1,11 +1,10 @@
 #include "shearjam/dynamics/ResistanceMatrix.hpp"
 
-#include "shearjam/core/Errors.hpp"
-
 namespace shearjam {
 
-ResistanceMatrix::ResistanceMatrix(std::vector<Real> radius, std::optional<Lubrication> lubrication)
-    : radius_(std::move(radius)), lubrication_(std::move(lubrication)) {}
+ResistanceMatrix::ResistanceMatrix(std::vector<Real> radius, std::optional<Lubrication> lubrication,
+                                   linalg::LaggedCholesky::Settings solverSettings)
+    : radius_(std::move(radius)), lubrication_(std::move(lubrication)), solver_(solverSettings) {}
 
 ResistanceMatrix::BlockSlots ResistanceMatrix::blockSlots(Index bi, Index bj) const {
   BlockSlots slots{};
@@ -43,10 +42,10 @@ void ResistanceMatrix::setPattern(const std::vector<PairIndex>& pairs) {
   offDiagonal_.clear();
   if (lubrication_)
     for (const PairIndex& p : pairs) offDiagonal_.push_back({blockSlots(p.i, p.j), blockSlots(p.j, p.i)});
-  cholesky_.analyzePattern(R_);
+  solver_.analyzePattern(R_);
 }
 
-void ResistanceMatrix::assembleAndFactorize(const std::vector<PairGeometry>& geometry,
+void ResistanceMatrix::assemble(const std::vector<PairGeometry>& geometry,
                                             const std::vector<ResistanceCoefficients>& coefficients) {
   Real* v = R_.valuePtr();
   std::fill(v, v + R_.nonZeros(), 0.0);
@@ -70,11 +69,11 @@ void ResistanceMatrix::assembleAndFactorize(const std::vector<PairGeometry>& geo
             for (int c = 0; c < 3; ++c) v[(*target[a][b])[3 * r + c]] += m(3 * a + r, 3 * b + c);
     }
   }
-  cholesky_.factorize(R_);
-  if (cholesky_.info() != Eigen::Success)
-    throw RecoverableError("resistance matrix is not positive definite (Cholesky failed)");
+  solver_.setMatrix(R_);
 }
 
-void ResistanceMatrix::solveInPlace(Eigen::VectorXd& b) const { b = cholesky_.solve(b); }
+void ResistanceMatrix::solveInPlace(Eigen::VectorXd& b) { solver_.solveInPlace(b); }
+
+void ResistanceMatrix::solveInPlace(Eigen::MatrixXd& B) { solver_.solveInPlace(B); }
 
 }  // namespace shearjam

@@ -12,12 +12,12 @@ namespace shearjam {
 // Relative step inside the Coulomb cone taken by a sliding contact that sticks again.
 constexpr Real kStickMargin = 1e-3;
 
-StressControlledModel::StressControlledModel(Scene scene)
+StressControlledModel::StressControlledModel(Scene scene, linalg::LaggedCholesky::Settings resistanceSolver)
     : scene_(std::move(scene)),
       box_(scene_.lx, scene_.ly),
       lubrication_(scene_.lubrication ? std::optional<Lubrication>(Lubrication(*scene_.lubrication))
                                       : std::nullopt),
-      resistance_(scene_.radius, lubrication_),
+      resistance_(scene_.radius, lubrication_, resistanceSolver),
       newton_(std::make_unique<NewtonSystem>()) {
   if (scene_.radius.empty()) throw InputError("the scene has no particles");
   if (scene_.contact) contact_.emplace(*scene_.contact);
@@ -190,12 +190,19 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
     }
   }
 
-  resistance_.assembleAndFactorize(e.pairs, coefficients_);
-  ++rhsFactorizations_;
-  e.velocityContact = e.contactForce;
-  resistance_.solveInPlace(e.velocityContact);
-  e.velocityUnitRate = e.strainForcing;
-  if (lubrication_) resistance_.solveInPlace(e.velocityUnitRate);
+  resistance_.assemble(e.pairs, coefficients_);
+  if (lubrication_) {
+    // Both right-hand sides in one solve: each pass over the factor serves the two.
+    Eigen::MatrixXd forcing(3 * N, 2);
+    forcing << e.contactForce, e.strainForcing;
+    resistance_.solveInPlace(forcing);
+    e.velocityContact = forcing.col(0);
+    e.velocityUnitRate = forcing.col(1);
+  } else {
+    e.velocityContact = e.contactForce;
+    resistance_.solveInPlace(e.velocityContact);
+    e.velocityUnitRate = Eigen::VectorXd::Zero(3 * N);  // no strain forcing without lubrication
+  }
 
   // Stress control (model.md §5). The velocity stresslet's xy part follows from the symmetry
   // E_hat : S_velocity(V) = -V . (R_FE : E_hat), so sigma_I and sigma_P need two dot products.
@@ -374,7 +381,9 @@ integrate::StepRequest StressControlledModel::afterStep(Real, const Real* y) {
   return request;
 }
 
-long StressControlledModel::factorizations() const { return rhsFactorizations_ + newton_->factorizations(); }
+long StressControlledModel::factorizations() const {
+  return resistance_.solver().factorizations() + newton_->factorizations();
+}
 
 std::vector<ParameterDecl> toleranceParameters() {
   return {realParameter("integrator", "atol_position", "a", "0", 0, 1, "absolute tolerance of positions; 0: 1e-3 / k_n")};

@@ -121,6 +121,8 @@ struct CvodeIntegrator::Impl {
     check(CVodeSetMaxNonlinIters(mem, settings.maxNonlinearIterations), "CVodeSetMaxNonlinIters");
     check(CVodeSetMaxConvFails(mem, settings.maxConvergenceFailures), "CVodeSetMaxConvFails");
     check(CVodeSetMaxErrTestFails(mem, settings.maxErrorTestFailures), "CVodeSetMaxErrTestFails");
+    check(CVodeSetDeltaGammaMaxLSetup(mem, settings.deltaGammaMaxSetup), "CVodeSetDeltaGammaMaxLSetup");
+    check(CVodeSetLSetupFrequency(mem, settings.setupFrequency), "CVodeSetLSetupFrequency");
     // The linear system function must come after the solver: CVodeSetLinearSolver resets it.
     check(CVodeSetLinearSolver(mem, linearSolver.get(), placeholder.get()), "CVodeSetLinearSolver");
     check(CVodeSetLinSysFn(mem, detail::linearSystemCallback), "CVodeSetLinSysFn");

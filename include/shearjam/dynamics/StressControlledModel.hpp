@@ -44,7 +44,8 @@ struct ToleranceSettings {
 
 class StressControlledModel final : public integrate::OdeSystem {
  public:
-  explicit StressControlledModel(Scene scene);
+  // resistanceSolver.lagging = false factorises R at every evaluation (benchmarks, test oracles).
+  explicit StressControlledModel(Scene scene, linalg::LaggedCholesky::Settings resistanceSolver = {});
   ~StressControlledModel() override;
 
   // The initial state for given unwrapped centres, angles and strain; builds the pair list.
@@ -134,7 +135,6 @@ class StressControlledModel final : public integrate::OdeSystem {
   RootSettings roots_;
   ToleranceSettings tolerances_;
   Evaluation cache_;
-  long rhsFactorizations_ = 0;
   long slipSwitches_ = 0;
 };
 

@@ -25,6 +25,12 @@ struct IntegratorSettings {
   // Nonlinear-solver failures and error-test failures allowed within one step (CVODE's defaults).
   int maxConvergenceFailures = 10;
   int maxErrorTestFailures = 7;
+  // Relative change of gamma = h * beta_0 beyond which CVODE refactorises the Newton matrix
+  // (CVODE's default 0.3). Between refactorisations CVODE rescales the correction by the gamma
+  // ratio, so a larger value trades Newton iterations for factorisations.
+  Real deltaGammaMaxSetup = 0.3;
+  // Steps between Newton-matrix refactorisations at most (CVODE's default 20).
+  long setupFrequency = 20;
 };
 
 // The case-file keys this component owns (see docs/case-file.md).
