@@ -18,6 +18,9 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(GTest REQUIRED)
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
+# BlockCholesky orders the particle graph with AMD or with METIS (through CHOLMOD's interface).
+find_library(AMD_LIBRARY amd REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SHEARJAM_SANITIZE)
@@ -42,7 +45,7 @@ file(GLOB_RECURSE SHEARJAM_LIB_SOURCES CONFIGURE_DEPENDS
 add_library(shearjam_lib STATIC ${SHEARJAM_LIB_SOURCES})
 target_include_directories(shearjam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${KLU_INCLUDE_DIR})
 target_link_libraries(shearjam_lib PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsolklu
-                      ${KLU_LIBRARY} Eigen3::Eigen Boost::program_options)
+                      ${KLU_LIBRARY} ${CHOLMOD_LIBRARY} ${AMD_LIBRARY} Eigen3::Eigen Boost::program_options)
 target_compile_definitions(shearjam_lib PUBLIC SHEARJAM_VERSION="${SHEARJAM_GIT_DESCRIBE}")
 
 # The command line: everything but main() is a library so the tests can drive it directly.

@@ -1,0 +1,133 @@
+// Factorisation of the resistance matrix R of a random packing at phi = 0.8 (lubrication on):
+// BlockCholesky against Eigen's SimplicialLDLT (what ResistanceMatrix uses), each timed as one
+// numeric factorisation plus two solves, on the same matrix in the same run. The symbolic analyses
+// (once per pattern) are timed separately. Run:
+//   build/shearjam_bench --benchmark_filter='Cholesky|LDLT'
+#include <benchmark/benchmark.h>
+
+#include <Eigen/SparseCholesky>
+#include <limits>
+#include <map>
+
+#include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/geometry/RandomPacking.hpp"
+#include "shearjam/linalg/BlockCholesky.hpp"
+
+namespace shearjam {
+namespace {
+
+using Sparse = Eigen::SparseMatrix<double>;
+
+struct System {
+  Sparse R;
+  Eigen::VectorXd b1, b2;
+};
+
+// R after one evaluation of the model used by bench_evaluation.cpp (same scene, same seed).
+const System& resistanceSystem(int n) {
+  static std::map<int, System> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  PackingSettings ps;
+  ps.particles = n;
+  ps.areaFraction = 0.8;
+  ps.seed = 7;
+  const Packing p = makeRandomPacking(ps);
+  Scene scene;
+  scene.lx = p.lx;
+  scene.ly = p.ly;
+  scene.radius = p.radius;
+  scene.lubrication = LubricationParameters{};
+  scene.contact = NormalContactParameters{2000};
+  scene.friction = TangentialSpringParameters{1000, std::numeric_limits<Real>::infinity(), 1e-3, 2e-4};
+  StressControlledModel model(scene);
+  const std::vector<Real> y = model.makeState(p.position, std::vector<Real>(n, 0.0), 0.0);
+  model.setImposedStress(1);
+  model.evaluate(y.data());
+  System s;
+  s.R = model.resistance().matrix();
+  s.b1 = Eigen::VectorXd::LinSpaced(s.R.rows(), -1.0, 1.0);
+  s.b2 = Eigen::VectorXd::Ones(s.R.rows());
+  return cache.emplace(n, std::move(s)).first->second;
+}
+
+// Out of line so that callgrind can count exactly these (--toggle-collect=*FactorAndSolve*).
+[[gnu::noinline]] double eigenFactorAndSolve(Eigen::SimplicialLDLT<Sparse, Eigen::Lower>& ldlt,
+                                             const System& s, Eigen::VectorXd& x1,
+                                             Eigen::VectorXd& x2) {
+  ldlt.factorize(s.R);
+  x1 = ldlt.solve(s.b1);
+  x2 = ldlt.solve(s.b2);
+  return x1[0] + x2[0];
+}
+
+[[gnu::noinline]] double blockFactorAndSolve(BlockCholesky& chol, const System& s, Eigen::VectorXd& x1,
+                                             Eigen::VectorXd& x2) {
+  if (!chol.factorize(s.R)) return 0;
+  x1 = s.b1;
+  x2 = s.b2;
+  chol.solveInPlace(x1);
+  chol.solveInPlace(x2);
+  return x1[0] + x2[0];
+}
+
+void BM_EigenLDLT(benchmark::State& state) {
+  const System& s = resistanceSystem(static_cast<int>(state.range(0)));
+  Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
+  ldlt.analyzePattern(s.R);
+  Eigen::VectorXd x1, x2;
+  for (auto _ : state) benchmark::DoNotOptimize(eigenFactorAndSolve(ldlt, s, x1, x2));
+  state.SetComplexityN(state.range(0));
+}
+
+void BM_BlockCholesky(benchmark::State& state) {
+  const System& s = resistanceSystem(static_cast<int>(state.range(0)));
+  BlockCholesky chol(static_cast<BlockCholesky::Ordering>(state.range(1)));
+  chol.analyzePattern(s.R);
+  Eigen::VectorXd x1, x2;
+  for (auto _ : state) benchmark::DoNotOptimize(blockFactorAndSolve(chol, s, x1, x2));
+  const auto& st = chol.statistics();
+  state.counters["supernodes"] = double(st.supernodes);
+  state.counters["L_Mentries"] = double(st.factorEntries) * 1e-6;
+  state.counters["Mflop"] = st.flops * 1e-6;
+  state.counters["metis"] = st.ordering == BlockCholesky::Ordering::Metis ? 1 : 0;
+  state.SetComplexityN(state.range(0));
+}
+
+void BM_EigenLDLTAnalyze(benchmark::State& state) {
+  const System& s = resistanceSystem(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
+    ldlt.analyzePattern(s.R);
+    benchmark::DoNotOptimize(ldlt.info());
+  }
+}
+
+void BM_BlockCholeskyAnalyze(benchmark::State& state) {
+  const System& s = resistanceSystem(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    BlockCholesky chol(static_cast<BlockCholesky::Ordering>(state.range(1)));
+    chol.analyzePattern(s.R);
+    benchmark::DoNotOptimize(chol.statistics().flops);
+  }
+}
+
+constexpr int kAuto = static_cast<int>(BlockCholesky::Ordering::Automatic);
+constexpr int kAmd = static_cast<int>(BlockCholesky::Ordering::Amd);
+constexpr int kMetis = static_cast<int>(BlockCholesky::Ordering::Metis);
+
+void sizes(benchmark::internal::Benchmark* b) {
+  for (int n : {250, 1000, 4000, 16000}) b->Args({n});
+}
+void sizesAndOrderings(benchmark::internal::Benchmark* b) {
+  for (int n : {250, 1000, 4000, 16000})
+    for (int o : {kAuto, kAmd, kMetis}) b->Args({n, o});
+}
+
+BENCHMARK(BM_EigenLDLT)->Apply(sizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlockCholesky)->Apply(sizesAndOrderings)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EigenLDLTAnalyze)->Apply(sizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlockCholeskyAnalyze)->Apply(sizesAndOrderings)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace shearjam

@@ -1,0 +1,552 @@
+#include "shearjam/linalg/BlockCholesky.hpp"
+
+#include <amd.h>
+#include <cholmod.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace shearjam {
+namespace {
+
+// The particle graph: one node per 3x3 block column, edges between coupled blocks (no self loops),
+// symmetrised, each adjacency list sorted.
+struct Graph {
+  int n = 0;
+  std::vector<int> ptr, adj;
+};
+
+Graph blockGraph(const Eigen::SparseMatrix<double>& A) {
+  if (A.rows() != A.cols() || A.rows() % 3 != 0)
+    throw std::invalid_argument("BlockCholesky: matrix must be square with 3x3 blocks");
+  if (!A.isCompressed()) throw std::invalid_argument("BlockCholesky: matrix must be compressed");
+  const int nb = static_cast<int>(A.rows() / 3);
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  // Block alignment: the three scalar columns of a block column have the same rows, and those rows
+  // come in complete, consecutive triples 3I, 3I+1, 3I+2.
+  std::vector<std::pair<int, int>> edges;
+  for (int J = 0; J < nb; ++J) {
+    const int len = outer[3 * J + 1] - outer[3 * J];
+    if (len % 3 != 0) throw std::invalid_argument("BlockCholesky: pattern is not 3x3-block aligned");
+    for (int c = 1; c < 3; ++c)
+      if (outer[3 * J + c + 1] - outer[3 * J + c] != len ||
+          !std::equal(inner + outer[3 * J], inner + outer[3 * J + 1], inner + outer[3 * J + c]))
+        throw std::invalid_argument("BlockCholesky: pattern is not 3x3-block aligned");
+    for (int p = outer[3 * J]; p < outer[3 * J + 1]; p += 3) {
+      const int I = inner[p] / 3;
+      if (inner[p] != 3 * I || inner[p + 1] != 3 * I + 1 || inner[p + 2] != 3 * I + 2)
+        throw std::invalid_argument("BlockCholesky: pattern is not 3x3-block aligned");
+      if (I != J) {
+        edges.emplace_back(J, I);
+        edges.emplace_back(I, J);
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  Graph g;
+  g.n = nb;
+  g.ptr.assign(nb + 1, 0);
+  for (const auto& e : edges) ++g.ptr[e.first + 1];
+  std::partial_sum(g.ptr.begin(), g.ptr.end(), g.ptr.begin());
+  g.adj.resize(edges.size());
+  for (std::size_t k = 0; k < edges.size(); ++k) g.adj[k] = edges[k].second;
+  return g;
+}
+
+std::vector<int> amdOrdering(const Graph& g) {
+  std::vector<int> perm(g.n);
+  if (g.adj.empty()) {  // no coupling (AMD refuses an empty index array): any order is exact
+    std::iota(perm.begin(), perm.end(), 0);
+    return perm;
+  }
+  double control[AMD_CONTROL], info[AMD_INFO];
+  amd_defaults(control);
+  if (amd_order(g.n, g.ptr.data(), g.adj.data(), perm.data(), control, info) < AMD_OK)
+    throw std::runtime_error("BlockCholesky: AMD ordering failed");
+  return perm;
+}
+
+// METIS_NodeND through CHOLMOD's interface (the one way METIS is reachable here). CHOLMOD wants a
+// symmetric matrix stored by its upper triangle.
+std::vector<int> metisOrdering(const Graph& g) {
+  std::vector<int> perm(g.n);
+  if (g.n == 0) return perm;
+  std::vector<int> ptr(g.n + 1, 0), idx;
+  idx.reserve(g.adj.size() / 2);
+  for (int j = 0; j < g.n; ++j) {
+    for (int p = g.ptr[j]; p < g.ptr[j + 1]; ++p)
+      if (g.adj[p] < j) idx.push_back(g.adj[p]);
+    ptr[j + 1] = static_cast<int>(idx.size());
+  }
+  if (idx.empty()) idx.push_back(0);  // CHOLMOD refuses a null index array
+  cholmod_common common;
+  cholmod_start(&common);
+  common.print = 0;
+  cholmod_sparse S{};
+  S.nrow = S.ncol = static_cast<std::size_t>(g.n);
+  S.nzmax = idx.size();
+  S.p = ptr.data();
+  S.i = idx.data();
+  S.stype = 1;
+  S.itype = CHOLMOD_INT;
+  S.xtype = CHOLMOD_PATTERN;
+  S.dtype = CHOLMOD_DOUBLE;
+  S.sorted = 1;
+  S.packed = 1;
+  const int ok = cholmod_metis(&S, nullptr, 0, 0, perm.data(), &common);
+  cholmod_finish(&common);
+  if (!ok) throw std::runtime_error("BlockCholesky: METIS ordering failed");
+  return perm;
+}
+
+// Column structures of the block factor L for the elimination order perm (George & Liu's
+// symbolic factorisation: struct(k) = adj(k) beyond k, united with the structures of k's children
+// in the elimination tree, less k). Returns the elimination tree parents and the off-diagonal block
+// counts per column (in permuted numbering).
+void blockColumnCounts(const Graph& g, const std::vector<int>& perm, std::vector<int>& parent,
+                       std::vector<int>& count) {
+  const int n = g.n;
+  std::vector<int> pinv(n);
+  for (int k = 0; k < n; ++k) pinv[perm[k]] = k;
+  parent.assign(n, -1);
+  count.assign(n, 0);
+  std::vector<std::vector<int>> structure(n);
+  std::vector<int> childHead(n, -1), nextChild(n, -1), mark(n, -1);
+  for (int k = 0; k < n; ++k) {
+    std::vector<int>& s = structure[k];
+    mark[k] = k;
+    const int j = perm[k];
+    for (int p = g.ptr[j]; p < g.ptr[j + 1]; ++p) {
+      const int i = pinv[g.adj[p]];
+      if (i > k && mark[i] != k) {
+        mark[i] = k;
+        s.push_back(i);
+      }
+    }
+    for (int c = childHead[k]; c != -1; c = nextChild[c]) {
+      for (int i : structure[c])
+        if (mark[i] != k) {
+          mark[i] = k;
+          s.push_back(i);
+        }
+      std::vector<int>().swap(structure[c]);  // no longer needed
+    }
+    count[k] = static_cast<int>(s.size());
+    if (!s.empty()) {
+      parent[k] = *std::min_element(s.begin(), s.end());
+      nextChild[k] = childHead[parent[k]];
+      childHead[parent[k]] = k;
+    }
+  }
+}
+
+// Multiply-adds of a column-by-column block factorisation with these counts (each block column:
+// 3 scalar columns with 3c+2, 3c+1, 3c entries below the diagonal); used to compare orderings.
+double orderingCost(const std::vector<int>& count) {
+  double cost = 0;
+  for (int c : count)
+    for (int d = 0; d < 3; ++d) {
+      const double r = 3.0 * c + d;
+      cost += r * r;
+    }
+  return cost;
+}
+
+// Postorder of a forest given by parent pointers (children visited in increasing order).
+std::vector<int> postorder(const std::vector<int>& parent) {
+  const int n = static_cast<int>(parent.size());
+  std::vector<int> head(n, -1), next(n, -1), order, stack;
+  order.reserve(n);
+  for (int j = n - 1; j >= 0; --j)
+    if (parent[j] != -1) {
+      next[j] = head[parent[j]];
+      head[parent[j]] = j;
+    }
+  for (int root = 0; root < n; ++root) {
+    if (parent[root] != -1) continue;
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const int j = stack.back();
+      if (head[j] != -1) {
+        const int c = head[j];
+        head[j] = next[c];
+        stack.push_back(c);
+      } else {
+        stack.pop_back();
+        order.push_back(j);
+      }
+    }
+  }
+  return order;
+}
+
+using MatrixMap = Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+
+// Dense in-place Cholesky of the leading n x n block of a column-major array (leading dimension
+// ld); reads and writes the lower triangle only. False if a pivot is not positive.
+bool denseCholesky(double* a, Index n, Index ld) {
+  MatrixMap m(a, n, n, Eigen::OuterStride<>(ld));
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(m);
+  if (llt.info() != Eigen::Success) return false;
+  for (Index k = 0; k < n; ++k)
+    if (!(m(k, k) > 0) || !std::isfinite(m(k, k))) return false;
+  return true;
+}
+
+}  // namespace
+
+void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
+  factored_ = false;
+  const Graph g = blockGraph(A);
+  nb_ = g.n;
+  const int n = g.n;
+
+  // 1. Fill-reducing ordering of the particle graph (3x fewer nodes, 9x fewer edges than the
+  // scalar graph); keep the cheaper of AMD and METIS when asked to choose.
+  std::vector<int> parent, count;
+  Ordering used = requested_;
+  std::vector<int> perm0;
+  if (requested_ == Ordering::Natural) {
+    perm0.resize(n);
+    std::iota(perm0.begin(), perm0.end(), 0);
+    blockColumnCounts(g, perm0, parent, count);
+  } else if (requested_ == Ordering::Amd) {
+    perm0 = amdOrdering(g);
+    blockColumnCounts(g, perm0, parent, count);
+  } else if (requested_ == Ordering::Metis) {
+    perm0 = metisOrdering(g);
+    blockColumnCounts(g, perm0, parent, count);
+  } else {
+    perm0 = amdOrdering(g);
+    blockColumnCounts(g, perm0, parent, count);
+    used = Ordering::Amd;
+    std::vector<int> permM = metisOrdering(g), parentM, countM;
+    blockColumnCounts(g, permM, parentM, countM);
+    if (orderingCost(countM) < orderingCost(count)) {
+      perm0.swap(permM);
+      parent.swap(parentM);
+      count.swap(countM);
+      used = Ordering::Metis;
+    }
+  }
+
+  // 2. Postorder the elimination tree, so that chains of columns with nested structures are
+  // consecutive. post[k] = permuted column placed k-th.
+  const std::vector<int> post = postorder(parent);
+  std::vector<int> postInv(n);
+  for (int k = 0; k < n; ++k) postInv[post[k]] = k;
+  std::vector<int> par1(n), cnt1(n);  // in postordered numbering
+  for (int k = 0; k < n; ++k) {
+    const int j = post[k];
+    par1[k] = parent[j] == -1 ? -1 : postInv[parent[j]];
+    cnt1[k] = count[j];
+  }
+
+  // 3. Fundamental supernodes: k joins k-1's supernode when k is k-1's parent and struct(k-1) =
+  // {k} + struct(k) (then column k-1 and k share their rows below k).
+  std::vector<int> fundFirst;  // first column of each fundamental supernode
+  std::vector<int> colFund(n);
+  for (int k = 0; k < n; ++k) {
+    if (k == 0 || !(par1[k - 1] == k && cnt1[k - 1] == cnt1[k] + 1)) fundFirst.push_back(k);
+    colFund[k] = static_cast<int>(fundFirst.size()) - 1;
+  }
+  const int nf = static_cast<int>(fundFirst.size());
+  fundFirst.push_back(n);
+
+  // 4. Relaxed amalgamation (Ashcraft & Grimes, "The influence of relaxed supernode partitions on
+  // the multifrontal method", ACM TOMS 15 (1989)): merge a child supernode into its parent when the
+  // explicit zeros this adds stay small; fewer, wider supernodes mean bigger dense kernels and
+  // fewer scatters. Sizes here are in blocks. A child's rows beyond the parent's columns are a
+  // subset of the parent's rows, so the merged supernode has the parent's rows.
+  std::vector<int> fundParent(nf, -1), cols(nf), offRows(nf), rep(nf);
+  std::vector<double> nonzeros(nf);
+  for (int f = 0; f < nf; ++f) {
+    const int last = fundFirst[f + 1] - 1;
+    cols[f] = fundFirst[f + 1] - fundFirst[f];
+    offRows[f] = cnt1[last];
+    fundParent[f] = par1[last] == -1 ? -1 : colFund[par1[last]];
+    nonzeros[f] = 0.5 * cols[f] * (cols[f] + 1.0) + double(cols[f]) * offRows[f];
+    rep[f] = f;
+  }
+  {
+    std::vector<int> head(nf, -1), next(nf, -1);
+    for (int f = nf - 1; f >= 0; --f)
+      if (fundParent[f] != -1) {
+        next[f] = head[fundParent[f]];
+        head[fundParent[f]] = f;
+      }
+    // Postorder: all children of p are final (merged or not) before p is looked at.
+    for (int p = 0; p < nf; ++p)
+      for (int c = head[p]; c != -1; c = next[c]) {
+        const double width = cols[p] + cols[c];
+        const double dense = 0.5 * width * (width + 1) + width * offRows[p];
+        const double zeros = (dense - nonzeros[p] - nonzeros[c]) / dense;
+        const bool merge = width <= kRelaxAlways || (width <= kRelaxSmall && zeros < 0.8) ||
+                           (width <= kRelaxMedium && zeros < 0.1) || zeros < 0.05;
+        if (!merge) continue;
+        rep[c] = p;
+        cols[p] += cols[c];
+        nonzeros[p] += nonzeros[c];
+      }
+  }
+  // Representatives: follow merges upward (a child merged into a parent that itself was merged).
+  for (int f = nf - 1; f >= 0; --f)
+    if (rep[f] != f) rep[f] = rep[rep[f]];
+
+  // 5. New supernodes (one per representative), their tree, a postorder of it, and the final
+  // column order: supernode by supernode, each supernode's columns in postordered order (which
+  // is topological, so valid within a dense supernode).
+  std::vector<int> superOf(nf, -1), superRep;
+  for (int f = 0; f < nf; ++f)
+    if (rep[f] == f) {
+      superOf[f] = static_cast<int>(superRep.size());
+      superRep.push_back(f);
+    }
+  const int ns = static_cast<int>(superRep.size());
+  std::vector<int> superParent(ns, -1);
+  for (int s = 0; s < ns; ++s) {
+    const int fp = fundParent[superRep[s]];
+    superParent[s] = fp == -1 ? -1 : superOf[rep[fp]];
+  }
+  const std::vector<int> superPost = postorder(superParent);
+  std::vector<std::vector<int>> members(ns);
+  for (int f = 0; f < nf; ++f) members[superOf[rep[f]]].push_back(f);
+  perm_.clear();
+  perm_.reserve(n);
+  first_.assign(1, 0);
+  for (int s : superPost) {
+    for (int f : members[s])  // increasing f = increasing postordered column
+      for (int k = fundFirst[f]; k < fundFirst[f + 1]; ++k) perm_.push_back(perm0[post[k]]);
+    first_.push_back(static_cast<int>(perm_.size()));
+  }
+  std::vector<int> pinv(n), colSuper(n);
+  for (int k = 0; k < n; ++k) pinv[perm_[k]] = k;
+  for (int s = 0; s < ns; ++s)
+    for (int k = first_[s]; k < first_[s + 1]; ++k) colSuper[k] = s;
+
+  // 6. Supernodal symbolic factorisation on the final partition: rows(s) = (A's rows of s's
+  // columns united with the children's rows) beyond s's last column.
+  rowPtr_.assign(1, 0);
+  rows_.clear();
+  {
+    std::vector<int> mark(n, -1), head(ns, -1), next(ns, -1), buffer;
+    for (int s = 0; s < ns; ++s) {
+      const int last = first_[s + 1] - 1;
+      buffer.clear();
+      for (int k = first_[s]; k <= last; ++k)
+        for (int p = g.ptr[perm_[k]]; p < g.ptr[perm_[k] + 1]; ++p) {
+          const int i = pinv[g.adj[p]];
+          if (i > last && mark[i] != s) {
+            mark[i] = s;
+            buffer.push_back(i);
+          }
+        }
+      for (int c = head[s]; c != -1; c = next[c])
+        for (Index q = rowPtr_[c]; q < rowPtr_[c + 1]; ++q) {
+          const int i = rows_[q];
+          if (i > last && mark[i] != s) {
+            mark[i] = s;
+            buffer.push_back(i);
+          }
+        }
+      std::sort(buffer.begin(), buffer.end());
+      rows_.insert(rows_.end(), buffer.begin(), buffer.end());
+      rowPtr_.push_back(static_cast<Index>(rows_.size()));
+      if (!buffer.empty()) {
+        const int p = colSuper[buffer.front()];
+        next[s] = head[p];
+        head[p] = s;
+      }
+    }
+  }
+
+  // 7. Panels and flop count.
+  panel_.assign(ns + 1, 0);
+  stats_ = Statistics{};
+  maxUpdate_ = 0;
+  for (int s = 0; s < ns; ++s) {
+    const Index w = 3 * (first_[s + 1] - first_[s]);
+    const Index r = 3 * (rowPtr_[s + 1] - rowPtr_[s]);
+    panel_[s + 1] = panel_[s] + (w + r) * w;
+    maxUpdate_ = std::max(maxUpdate_, r);
+    const double wd = double(w), rd = double(r);
+    stats_.flops += 2 * (wd * wd * wd / 6 + rd * wd * wd / 2 + rd * rd * wd / 2);
+  }
+  Lx_.assign(static_cast<std::size_t>(panel_[ns]), 0.0);
+  work_.assign(static_cast<std::size_t>(maxUpdate_ * maxUpdate_), 0.0);
+  stats_.ordering = used;
+  stats_.blockColumns = n;
+  stats_.supernodes = ns;
+  stats_.factorEntries = panel_[ns];
+
+  // Position of permuted block row i in supernode s's panel (block units), -1 if absent.
+  auto blockRowIn = [&](int s, int i) -> Index {
+    if (i >= first_[s] && i < first_[s + 1]) return i - first_[s];
+    const int* b = rows_.data() + rowPtr_[s];
+    const int* e = rows_.data() + rowPtr_[s + 1];
+    const int* hit = std::lower_bound(b, e, i);
+    return (hit != e && *hit == i) ? (first_[s + 1] - first_[s]) + (hit - b) : -1;
+  };
+
+  // 8. Where each lower-triangle value of A goes in the panels.
+  load_.clear();
+  {
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    for (int col = 0; col < 3 * n; ++col) {
+      const int pj = pinv[col / 3], c = col % 3;
+      const int s = colSuper[pj];
+      const Index m = 3 * (first_[s + 1] - first_[s] + rowPtr_[s + 1] - rowPtr_[s]);
+      for (int p = outer[col]; p < outer[col + 1]; ++p) {
+        const int pi = pinv[inner[p] / 3], a = inner[p] % 3;
+        if (pi < pj) continue;  // upper triangle of the permuted matrix: the transpose is read
+        const Index blockRow = blockRowIn(s, pi);
+        load_.emplace_back(p, panel_[s] + (3 * (pj - first_[s]) + c) * m + 3 * blockRow + a);
+      }
+    }
+    std::sort(load_.begin(), load_.end(),
+              [](const auto& x, const auto& y) { return x.second < y.second; });
+  }
+
+  // 9. Scatter maps of the updates: C's block rows are grouped by the supernode they belong to.
+  targetPtr_.assign(1, 0);
+  targets_.clear();
+  rel_.clear();
+  for (int s = 0; s < ns; ++s) {
+    const Index begin = rowPtr_[s], r = rowPtr_[s + 1] - begin;
+    Index j = 0;
+    while (j < r) {
+      const int t = colSuper[rows_[begin + j]];
+      Index jEnd = j;
+      while (jEnd < r && rows_[begin + jEnd] < first_[t + 1]) ++jEnd;
+      targets_.push_back(Target{t, static_cast<int>(j), static_cast<int>(jEnd),
+                                static_cast<Index>(rel_.size())});
+      for (Index i = j; i < r; ++i) {
+        const Index pos = blockRowIn(t, rows_[begin + i]);
+        if (pos < 0) throw std::logic_error("BlockCholesky: symbolic structure is not closed");
+        rel_.push_back(static_cast<int>(pos));
+      }
+      j = jEnd;
+    }
+    targetPtr_.push_back(static_cast<Index>(targets_.size()));
+  }
+}
+
+bool BlockCholesky::factorize(const Eigen::SparseMatrix<double>& A) {
+  factored_ = false;
+  if (A.rows() != 3 * nb_ || A.cols() != 3 * nb_)
+    throw std::invalid_argument("BlockCholesky: matrix size differs from the analysed pattern");
+  const double* ax = A.valuePtr();
+  double* lx = Lx_.data();
+  std::fill(Lx_.begin(), Lx_.end(), 0.0);
+  for (const auto& [src, dst] : load_) lx[dst] = ax[src];
+
+  const int ns = static_cast<int>(first_.size()) - 1;
+  double* C = work_.data();
+  for (int s = 0; s < ns; ++s) {
+    const Index w = 3 * (first_[s + 1] - first_[s]);
+    const Index rb = rowPtr_[s + 1] - rowPtr_[s];
+    const Index r = 3 * rb, m = w + r;
+    double* P = lx + panel_[s];
+    if (!denseCholesky(P, w, m)) return false;
+    if (r == 0) continue;
+    MatrixMap L21(P + w, r, w, Eigen::OuterStride<>(m));
+    ConstMatrixMap L11(P, w, w, Eigen::OuterStride<>(m));
+    L11.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(L21);
+    // C = L21 L21^T (lower triangle, and the full diagonal 3x3 blocks as zeros above).
+    Eigen::Map<Eigen::MatrixXd> Cm(C, r, r);
+    Cm.setZero();
+    Cm.selfadjointView<Eigen::Lower>().rankUpdate(L21, 1.0);
+    for (Index q = targetPtr_[s]; q < targetPtr_[s + 1]; ++q) {
+      const Target& tg = targets_[q];
+      const int t = tg.supernode;
+      const Index mt = 3 * (first_[t + 1] - first_[t] + rowPtr_[t + 1] - rowPtr_[t]);
+      double* T = lx + panel_[t];
+      const int* rel = rel_.data() + tg.relBegin - tg.colBegin;  // rel[i] for i >= colBegin
+      for (int j = tg.colBegin; j < tg.colEnd; ++j) {
+        const Index colT = 3 * Index(rel[j]);  // C's block column j is a column of t's diagonal
+        for (int c = 0; c < 3; ++c) {
+          double* tc = T + (colT + c) * mt;
+          const double* cc = C + (3 * Index(j) + c) * r;
+          for (Index i = j; i < rb; ++i) {
+            double* dst = tc + 3 * Index(rel[i]);
+            const double* src = cc + 3 * i;
+            dst[0] -= src[0];
+            dst[1] -= src[1];
+            dst[2] -= src[2];
+          }
+        }
+      }
+    }
+  }
+  factored_ = true;
+  return true;
+}
+
+template <int Cols>
+void BlockCholesky::solveColumns(double* x, Index ld) const {
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, Cols>;
+  using BlockMap = Eigen::Map<Block, 0, Eigen::OuterStride<>>;
+  const int ns = static_cast<int>(first_.size()) - 1;
+  const double* lx = Lx_.data();
+  Block tmp(maxUpdate_, Cols);
+  BlockMap y(x, 3 * nb_, Cols, Eigen::OuterStride<>(ld));
+  // Forward: L y = b, supernode by supernode.
+  for (int s = 0; s < ns; ++s) {
+    const Index w = 3 * (first_[s + 1] - first_[s]);
+    const Index rb = rowPtr_[s + 1] - rowPtr_[s], r = 3 * rb, m = w + r;
+    const double* P = lx + panel_[s];
+    auto ys = y.middleRows(3 * Index(first_[s]), w);
+    ConstMatrixMap(P, w, w, Eigen::OuterStride<>(m)).triangularView<Eigen::Lower>().solveInPlace(ys);
+    if (r == 0) continue;
+    tmp.topRows(r).noalias() = ConstMatrixMap(P + w, r, w, Eigen::OuterStride<>(m)) * ys;
+    const int* rows = rows_.data() + rowPtr_[s];
+    for (Index q = 0; q < rb; ++q)
+      for (int a = 0; a < 3; ++a) y.row(3 * Index(rows[q]) + a) -= tmp.row(3 * q + a);
+  }
+  // Backward: L^T x = y, in reverse.
+  for (int s = ns - 1; s >= 0; --s) {
+    const Index w = 3 * (first_[s + 1] - first_[s]);
+    const Index rb = rowPtr_[s + 1] - rowPtr_[s], r = 3 * rb, m = w + r;
+    const double* P = lx + panel_[s];
+    auto ys = y.middleRows(3 * Index(first_[s]), w);
+    if (r > 0) {
+      const int* rows = rows_.data() + rowPtr_[s];
+      for (Index q = 0; q < rb; ++q)
+        for (int a = 0; a < 3; ++a) tmp.row(3 * q + a) = y.row(3 * Index(rows[q]) + a);
+      ys.noalias() -= ConstMatrixMap(P + w, r, w, Eigen::OuterStride<>(m)).transpose() * tmp.topRows(r);
+    }
+    ConstMatrixMap(P, w, w, Eigen::OuterStride<>(m)).transpose().triangularView<Eigen::Upper>().solveInPlace(ys);
+  }
+}
+
+void BlockCholesky::solveInPlace(Eigen::VectorXd& b) const {
+  if (!factored_) throw std::logic_error("BlockCholesky: no successful factorisation");
+  if (b.size() != 3 * nb_) throw std::invalid_argument("BlockCholesky: right-hand side size");
+  Eigen::VectorXd y(b.size());
+  for (Index k = 0; k < nb_; ++k)
+    for (int a = 0; a < 3; ++a) y[3 * k + a] = b[3 * Index(perm_[k]) + a];
+  solveColumns<1>(y.data(), y.size());
+  for (Index k = 0; k < nb_; ++k)
+    for (int a = 0; a < 3; ++a) b[3 * Index(perm_[k]) + a] = y[3 * k + a];
+}
+
+void BlockCholesky::solveInPlace(Eigen::Matrix<double, Eigen::Dynamic, 2>& b) const {
+  if (!factored_) throw std::logic_error("BlockCholesky: no successful factorisation");
+  if (b.rows() != 3 * nb_) throw std::invalid_argument("BlockCholesky: right-hand side size");
+  Eigen::Matrix<double, Eigen::Dynamic, 2> y(b.rows(), 2);
+  for (Index k = 0; k < nb_; ++k)
+    for (int a = 0; a < 3; ++a) y.row(3 * k + a) = b.row(3 * Index(perm_[k]) + a);
+  solveColumns<2>(y.data(), y.rows());
+  for (Index k = 0; k < nb_; ++k)
+    for (int a = 0; a < 3; ++a) b.row(3 * Index(perm_[k]) + a) = y.row(3 * k + a);
+}
+
+}  // namespace shearjam
