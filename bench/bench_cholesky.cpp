@@ -1,8 +1,14 @@
 // Factorisation of the resistance matrix R of a random packing at phi = 0.8 (lubrication on):
 // BlockCholesky against Eigen's SimplicialLDLT (what ResistanceMatrix uses), each timed as one
 // numeric factorisation plus two solves, on the same matrix in the same run. The symbolic analyses
-// (once per pattern) are timed separately. Run:
+// (once per pattern) are timed separately. Second argument of the BlockCholesky benchmarks: the
+// ordering (0 automatic, 1 AMD, 2 METIS, 4 CHOLMOD nested dissection). Run:
 //   build/shearjam_bench --benchmark_filter='Cholesky|LDLT'
+// Instruction counts of exactly one factorisation + two solves (divide by the calls callgrind
+// reports for the function):
+//   valgrind --tool=callgrind --toggle-collect='*blockFactorAndSolve*'
+//     --toggle-collect='*eigenFactorAndSolve*' build/shearjam_bench
+//     --benchmark_filter='(LDLT|BlockCholesky)/1000(/0)?$' --benchmark_min_time=0.01
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SparseCholesky>
@@ -90,7 +96,7 @@ void BM_BlockCholesky(benchmark::State& state) {
   state.counters["supernodes"] = double(st.supernodes);
   state.counters["L_Mentries"] = double(st.factorEntries) * 1e-6;
   state.counters["Mflop"] = st.flops * 1e-6;
-  state.counters["metis"] = st.ordering == BlockCholesky::Ordering::Metis ? 1 : 0;
+  state.counters["ordering"] = static_cast<double>(st.ordering);  // 1 AMD, 2 METIS, 4 CHOLMOD ND
   state.SetComplexityN(state.range(0));
 }
 
@@ -115,13 +121,14 @@ void BM_BlockCholeskyAnalyze(benchmark::State& state) {
 constexpr int kAuto = static_cast<int>(BlockCholesky::Ordering::Automatic);
 constexpr int kAmd = static_cast<int>(BlockCholesky::Ordering::Amd);
 constexpr int kMetis = static_cast<int>(BlockCholesky::Ordering::Metis);
+constexpr int kNd = static_cast<int>(BlockCholesky::Ordering::NestedDissection);
 
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {250, 1000, 4000, 16000}) b->Args({n});
 }
 void sizesAndOrderings(benchmark::internal::Benchmark* b) {
   for (int n : {250, 1000, 4000, 16000})
-    for (int o : {kAuto, kAmd, kMetis}) b->Args({n, o});
+    for (int o : {kAuto, kAmd, kMetis, kNd}) b->Args({n, o});
 }
 
 BENCHMARK(BM_EigenLDLT)->Apply(sizes)->Unit(benchmark::kMillisecond);

@@ -112,7 +112,8 @@ void expectSolvesLikeDense(const Sparse& A, Ordering ordering, double tolerance 
   EXPECT_LT(relativeError(x2.col(1), llt.solve(b2.col(1))), tolerance);
 }
 
-const Ordering kOrderings[] = {Ordering::Automatic, Ordering::Amd, Ordering::Metis, Ordering::Natural};
+const Ordering kOrderings[] = {Ordering::Automatic, Ordering::Amd, Ordering::Metis,
+                               Ordering::NestedDissection, Ordering::Natural};
 
 TEST(BlockCholeskyTest, RandomPatternsOfSeveralSizes) {
   std::mt19937 rng(11);

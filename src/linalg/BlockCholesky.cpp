@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -28,9 +29,10 @@ Graph blockGraph(const Eigen::SparseMatrix<double>& A) {
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   // Block alignment: the three scalar columns of a block column have the same rows, and those rows
-  // come in complete, consecutive triples 3I, 3I+1, 3I+2.
-  std::vector<std::pair<int, int>> edges;
-  for (int J = 0; J < nb; ++J) {
+  // come in complete, consecutive triples 3I, 3I+1, 3I+2. Each coupling I-J is entered in both
+  // adjacency lists (bucketed by a counting pass), so that a pattern stored by one triangle only
+  // would still give the symmetric graph.
+  auto checkedBlockRows = [&](int J) {
     const int len = outer[3 * J + 1] - outer[3 * J];
     if (len % 3 != 0) throw std::invalid_argument("BlockCholesky: pattern is not 3x3-block aligned");
     for (int c = 1; c < 3; ++c)
@@ -41,21 +43,38 @@ Graph blockGraph(const Eigen::SparseMatrix<double>& A) {
       const int I = inner[p] / 3;
       if (inner[p] != 3 * I || inner[p + 1] != 3 * I + 1 || inner[p + 2] != 3 * I + 2)
         throw std::invalid_argument("BlockCholesky: pattern is not 3x3-block aligned");
-      if (I != J) {
-        edges.emplace_back(J, I);
-        edges.emplace_back(I, J);
-      }
     }
+  };
+  std::vector<int> degree(nb + 1, 0);
+  for (int J = 0; J < nb; ++J) {
+    checkedBlockRows(J);
+    for (int p = outer[3 * J]; p < outer[3 * J + 1]; p += 3)
+      if (inner[p] / 3 != J) {
+        ++degree[J];
+        ++degree[inner[p] / 3];
+      }
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<int> start(nb + 1, 0);
+  for (int J = 0; J < nb; ++J) start[J + 1] = start[J] + degree[J];
+  std::vector<int> both(start[nb]), fillPos(start.begin(), start.end() - 1);
+  for (int J = 0; J < nb; ++J)
+    for (int p = outer[3 * J]; p < outer[3 * J + 1]; p += 3) {
+      const int I = inner[p] / 3;
+      if (I == J) continue;
+      both[fillPos[J]++] = I;
+      both[fillPos[I]++] = J;
+    }
   Graph g;
   g.n = nb;
   g.ptr.assign(nb + 1, 0);
-  for (const auto& e : edges) ++g.ptr[e.first + 1];
-  std::partial_sum(g.ptr.begin(), g.ptr.end(), g.ptr.begin());
-  g.adj.resize(edges.size());
-  for (std::size_t k = 0; k < edges.size(); ++k) g.adj[k] = edges[k].second;
+  g.adj.reserve(both.size() / 2);
+  for (int J = 0; J < nb; ++J) {
+    int* b = both.data() + start[J];
+    int* e = both.data() + start[J + 1];
+    std::sort(b, e);
+    g.adj.insert(g.adj.end(), b, std::unique(b, e));
+    g.ptr[J + 1] = static_cast<int>(g.adj.size());
+  }
   return g;
 }
 
@@ -72,9 +91,9 @@ std::vector<int> amdOrdering(const Graph& g) {
   return perm;
 }
 
-// METIS_NodeND through CHOLMOD's interface (the one way METIS is reachable here). CHOLMOD wants a
-// symmetric matrix stored by its upper triangle.
-std::vector<int> metisOrdering(const Graph& g) {
+// METIS_NodeND (or CHOLMOD's nested dissection) through CHOLMOD's interface (the one way METIS is
+// reachable here). CHOLMOD wants a symmetric matrix stored by its upper triangle.
+std::vector<int> metisOrdering(const Graph& g, bool cholmodNestedDissection) {
   std::vector<int> perm(g.n);
   if (g.n == 0) return perm;
   std::vector<int> ptr(g.n + 1, 0), idx;
@@ -99,7 +118,14 @@ std::vector<int> metisOrdering(const Graph& g) {
   S.dtype = CHOLMOD_DOUBLE;
   S.sorted = 1;
   S.packed = 1;
-  const int ok = cholmod_metis(&S, nullptr, 0, 0, perm.data(), &common);
+  int ok = 0;
+  if (cholmodNestedDissection) {
+    std::vector<int> cparent(g.n), cmember(g.n);
+    ok = cholmod_nested_dissection(&S, nullptr, 0, perm.data(), cparent.data(), cmember.data(),
+                                   &common) > 0;
+  } else {
+    ok = cholmod_metis(&S, nullptr, 0, 0, perm.data(), &common);
+  }
   cholmod_finish(&common);
   if (!ok) throw std::runtime_error("BlockCholesky: METIS ordering failed");
   return perm;
@@ -211,29 +237,36 @@ void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
   // 1. Fill-reducing ordering of the particle graph (3x fewer nodes, 9x fewer edges than the
   // scalar graph); keep the cheaper of AMD and METIS when asked to choose.
   std::vector<int> parent, count;
-  Ordering used = requested_;
+  const Ordering requested = options_.ordering;
+  Ordering used = requested;
   std::vector<int> perm0;
-  if (requested_ == Ordering::Natural) {
+  if (requested == Ordering::Natural) {
     perm0.resize(n);
     std::iota(perm0.begin(), perm0.end(), 0);
     blockColumnCounts(g, perm0, parent, count);
-  } else if (requested_ == Ordering::Amd) {
+  } else if (requested == Ordering::Amd) {
     perm0 = amdOrdering(g);
     blockColumnCounts(g, perm0, parent, count);
-  } else if (requested_ == Ordering::Metis) {
-    perm0 = metisOrdering(g);
+  } else if (requested == Ordering::Metis || requested == Ordering::NestedDissection) {
+    perm0 = metisOrdering(g, requested == Ordering::NestedDissection);
     blockColumnCounts(g, perm0, parent, count);
   } else {
-    perm0 = amdOrdering(g);
-    blockColumnCounts(g, perm0, parent, count);
-    used = Ordering::Amd;
-    std::vector<int> permM = metisOrdering(g), parentM, countM;
-    blockColumnCounts(g, permM, parentM, countM);
-    if (orderingCost(countM) < orderingCost(count)) {
-      perm0.swap(permM);
-      parent.swap(parentM);
-      count.swap(countM);
-      used = Ordering::Metis;
+    // Orderings are cheap next to what a poor one costs in every factorisation: try AMD, METIS
+    // and CHOLMOD's nested dissection and keep the one with the fewest operations.
+    double best = std::numeric_limits<double>::infinity();
+    for (Ordering candidate : {Ordering::Amd, Ordering::Metis, Ordering::NestedDissection}) {
+      std::vector<int> p = candidate == Ordering::Amd ? amdOrdering(g)
+                                                      : metisOrdering(g, candidate == Ordering::NestedDissection);
+      std::vector<int> par, cnt;
+      blockColumnCounts(g, p, par, cnt);
+      const double cost = orderingCost(cnt);
+      if (cost < best) {
+        best = cost;
+        perm0.swap(p);
+        parent.swap(par);
+        count.swap(cnt);
+        used = candidate;
+      }
     }
   }
 
@@ -288,8 +321,9 @@ void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
         const double width = cols[p] + cols[c];
         const double dense = 0.5 * width * (width + 1) + width * offRows[p];
         const double zeros = (dense - nonzeros[p] - nonzeros[c]) / dense;
-        const bool merge = width <= kRelaxAlways || (width <= kRelaxSmall && zeros < 0.8) ||
-                           (width <= kRelaxMedium && zeros < 0.1) || zeros < 0.05;
+        const bool merge = width <= options_.relaxAlways ||
+                           (width <= options_.relaxSmall && zeros < 0.8) ||
+                           (width <= options_.relaxMedium && zeros < 0.1) || zeros < 0.05;
         if (!merge) continue;
         rep[c] = p;
         cols[p] += cols[c];
@@ -411,8 +445,6 @@ void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
         load_.emplace_back(p, panel_[s] + (3 * (pj - first_[s]) + c) * m + 3 * blockRow + a);
       }
     }
-    std::sort(load_.begin(), load_.end(),
-              [](const auto& x, const auto& y) { return x.second < y.second; });
   }
 
   // 9. Scatter maps of the updates: C's block rows are grouped by the supernode they belong to.
@@ -460,9 +492,10 @@ bool BlockCholesky::factorize(const Eigen::SparseMatrix<double>& A) {
     MatrixMap L21(P + w, r, w, Eigen::OuterStride<>(m));
     ConstMatrixMap L11(P, w, w, Eigen::OuterStride<>(m));
     L11.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(L21);
-    // C = L21 L21^T (lower triangle, and the full diagonal 3x3 blocks as zeros above).
+    // C = L21 L21^T, lower triangle only (the strict upper parts of C's diagonal 3x3 blocks are
+    // left as they are and never read).
     Eigen::Map<Eigen::MatrixXd> Cm(C, r, r);
-    Cm.setZero();
+    Cm.triangularView<Eigen::Lower>().setZero();
     Cm.selfadjointView<Eigen::Lower>().rankUpdate(L21, 1.0);
     for (Index q = targetPtr_[s]; q < targetPtr_[s + 1]; ++q) {
       const Target& tg = targets_[q];
@@ -475,7 +508,8 @@ bool BlockCholesky::factorize(const Eigen::SparseMatrix<double>& A) {
         for (int c = 0; c < 3; ++c) {
           double* tc = T + (colT + c) * mt;
           const double* cc = C + (3 * Index(j) + c) * r;
-          for (Index i = j; i < rb; ++i) {
+          for (int a = c; a < 3; ++a) tc[colT + a] -= cc[3 * Index(j) + a];  // diagonal block
+          for (Index i = j + 1; i < rb; ++i) {
             double* dst = tc + 3 * Index(rel[i]);
             const double* src = cc + 3 * i;
             dst[0] -= src[0];

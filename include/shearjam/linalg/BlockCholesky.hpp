@@ -23,9 +23,21 @@ namespace shearjam {
 
 class BlockCholesky {
  public:
-  // Fill-reducing ordering of the particle graph. Automatic computes AMD and METIS nested
-  // dissection orderings and keeps the one with the smaller factorisation flop count.
-  enum class Ordering { Automatic, Amd, Metis, Natural };
+  // Fill-reducing ordering of the particle graph. Metis is METIS_NodeND; NestedDissection is
+  // CHOLMOD's own (recursive METIS bisection, then constrained minimum degree); both are reached
+  // through CHOLMOD. Automatic computes AMD, Metis and NestedDissection and keeps the one with the
+  // smallest factorisation operation count.
+  enum class Ordering { Automatic, Amd, Metis, Natural, NestedDissection };
+
+  // Relaxed amalgamation thresholds, in block columns per supernode: always merge up to
+  // relaxAlways; up to relaxSmall if under 80% of the merged panel would be explicit zeros, up to
+  // relaxMedium if under 10%; any size under 5%.
+  struct Options {
+    Ordering ordering = Ordering::Automatic;
+    int relaxAlways = 2;
+    int relaxSmall = 6;
+    int relaxMedium = 16;
+  };
 
   // What analyzePattern produced (for benchmarks and tests).
   struct Statistics {
@@ -36,7 +48,9 @@ class BlockCholesky {
     double flops = 0;         // multiply-adds (counted as 2 flops) of one numeric factorisation
   };
 
-  explicit BlockCholesky(Ordering ordering = Ordering::Automatic) : requested_(ordering) {}
+  BlockCholesky() = default;
+  explicit BlockCholesky(Ordering ordering) { options_.ordering = ordering; }
+  explicit BlockCholesky(const Options& options) : options_(options) {}
 
   // A: column-major, compressed, both triangles stored, 3x3-block aligned (every block fully
   // present or absent in the pattern; explicit zeros allowed). Throws std::invalid_argument for a
@@ -58,14 +72,7 @@ class BlockCholesky {
   template <int Cols>
   void solveColumns(double* x, Index ld) const;
 
-  // Relaxed amalgamation thresholds, in block columns per supernode: always merge up to
-  // kRelaxAlways; up to kRelaxSmall if under 80% of the merged panel would be explicit zeros, up to
-  // kRelaxMedium if under 10%; any size under 5%.
-  static constexpr int kRelaxAlways = 2;
-  static constexpr int kRelaxSmall = 6;
-  static constexpr int kRelaxMedium = 16;
-
-  Ordering requested_;
+  Options options_;
   Statistics stats_;
   Index nb_ = 0;          // block columns
   bool factored_ = false;
