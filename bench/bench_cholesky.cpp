@@ -102,8 +102,8 @@ void BM_BlockCholesky(benchmark::State& state) {
 
 void BM_EigenLDLTAnalyze(benchmark::State& state) {
   const System& s = resistanceSystem(static_cast<int>(state.range(0)));
+  Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;  // reused, as in ResistanceMatrix
   for (auto _ : state) {
-    Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
     ldlt.analyzePattern(s.R);
     benchmark::DoNotOptimize(ldlt.info());
   }
@@ -111,8 +111,8 @@ void BM_EigenLDLTAnalyze(benchmark::State& state) {
 
 void BM_BlockCholeskyAnalyze(benchmark::State& state) {
   const System& s = resistanceSystem(static_cast<int>(state.range(0)));
+  BlockCholesky chol(static_cast<BlockCholesky::Ordering>(state.range(1)));  // reused
   for (auto _ : state) {
-    BlockCholesky chol(static_cast<BlockCholesky::Ordering>(state.range(1)));
     chol.analyzePattern(s.R);
     benchmark::DoNotOptimize(chol.statistics().flops);
   }

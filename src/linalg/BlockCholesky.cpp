@@ -413,8 +413,10 @@ void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
     const double wd = double(w), rd = double(r);
     stats_.flops += 2 * (wd * wd * wd / 6 + rd * wd * wd / 2 + rd * rd * wd / 2);
   }
-  Lx_.assign(static_cast<std::size_t>(panel_[ns]), 0.0);
-  work_.assign(static_cast<std::size_t>(maxUpdate_ * maxUpdate_), 0.0);
+  // resize, not assign: factorize overwrites both, and a re-analysis of a similar pattern then
+  // costs no memory traffic for them.
+  Lx_.resize(static_cast<std::size_t>(panel_[ns]));
+  work_.resize(static_cast<std::size_t>(maxUpdate_ * maxUpdate_));
   stats_.ordering = used;
   stats_.blockColumns = n;
   stats_.supernodes = ns;
