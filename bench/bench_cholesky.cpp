@@ -23,6 +23,7 @@ namespace shearjam {
 namespace {
 
 using Sparse = Eigen::SparseMatrix<double>;
+using linalg::BlockCholesky;
 
 struct System {
   Sparse R;

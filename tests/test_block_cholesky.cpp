@@ -18,6 +18,7 @@ namespace shearjam {
 namespace {
 
 using Sparse = Eigen::SparseMatrix<double>;
+using linalg::BlockCholesky;
 using Ordering = BlockCholesky::Ordering;
 
 // A block pattern: a set of block pairs (I, J), I < J.

@@ -20,23 +20,31 @@ using Sparse = LaggedCholesky::Sparse;
 // The solver's error target: CG answers must be within a small multiple of it.
 const Real kTolerance = LaggedCholesky::Settings{}.relativeTolerance;
 
-// A random symmetric positive definite matrix on a random symmetric pattern (both triangles),
-// with diagonal dominance controlled by `diagonal`.
-Sparse randomSpd(int n, unsigned seed, Real diagonal = 4) {
+// A random symmetric positive definite matrix of `blocks` x `blocks` 3x3 blocks on a random
+// symmetric block pattern (both triangles stored, as R is), made positive definite by diagonal
+// dominance with margin `diagonal`.
+Sparse randomSpd(int blocks, unsigned seed, Real diagonal = 4) {
+  const int n = 3 * blocks;
   std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::uniform_int_distribution<int> pick(0, blocks - 1);
   std::uniform_real_distribution<Real> value(-1, 1);
   std::vector<Eigen::Triplet<Real>> t;
   Eigen::VectorXd rowSum = Eigen::VectorXd::Zero(n);
-  for (int k = 0; k < 3 * n; ++k) {
-    const int i = pick(rng), j = pick(rng);
-    if (i == j) continue;
-    const Real v = value(rng);
+  auto entry = [&](int i, int j, Real v) {
     t.emplace_back(i, j, v);
     t.emplace_back(j, i, v);
     rowSum(i) += std::abs(v);
     rowSum(j) += std::abs(v);
+  };
+  for (int k = 0; k < 3 * blocks; ++k) {
+    const int I = pick(rng), J = pick(rng);
+    if (I == J) continue;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) entry(3 * I + r, 3 * J + c, value(rng));
   }
+  for (int I = 0; I < blocks; ++I)  // the diagonal blocks' off-diagonal entries
+    for (int r = 0; r < 3; ++r)
+      for (int c = r + 1; c < 3; ++c) entry(3 * I + r, 3 * I + c, value(rng));
   for (int i = 0; i < n; ++i) t.emplace_back(i, i, rowSum(i) + diagonal * (1 + std::abs(value(rng))));
   Sparse A(n, n);
   A.setFromTriplets(t.begin(), t.end());
@@ -68,12 +76,12 @@ Real relativeError(const Eigen::VectorXd& x, const Eigen::VectorXd& exact) {
 }
 
 TEST(LaggedCholesky, FirstMatrixIsFactorisedAndSolvedDirectly) {
-  const Sparse A = randomSpd(60, 1);
+  const Sparse A = randomSpd(20, 1);
   LaggedCholesky solver;
   solver.analyzePattern(A);
   solver.setMatrix(A);
   EXPECT_EQ(solver.factorizations(), 1);
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(60, -1, 2);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1, 2);
   Eigen::VectorXd x = b;
   solver.solveInPlace(x);
   EXPECT_LT(relativeError(x, denseSolve(A, b)), 1e-13);
@@ -81,8 +89,8 @@ TEST(LaggedCholesky, FirstMatrixIsFactorisedAndSolvedDirectly) {
 }
 
 TEST(LaggedCholesky, DriftedMatrixIsSolvedByPreconditionedCgWithoutRefactorising) {
-  const int n = 400;  // large enough for a factorisation to cost more than a few CG sweeps
-  const Sparse A = randomSpd(n, 2);
+  const Sparse A = randomSpd(400, 2);  // large enough for a factorisation to cost more than a few CG sweeps
+  const int n = static_cast<int>(A.rows());
   const Sparse B = drifted(A, 1e-3, 3);
   LaggedCholesky solver;
   solver.analyzePattern(A);
@@ -107,7 +115,7 @@ TEST(LaggedCholesky, LargeDriftRefactorises) {
   solver.analyzePattern(A);
   solver.setMatrix(A);
   solver.setMatrix(B);
-  const Eigen::VectorXd b = Eigen::VectorXd::Random(400);
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(A.rows());
   Eigen::VectorXd x = b;
   solver.solveInPlace(x);
   EXPECT_LT(relativeError(x, denseSolve(B, b)), 10 * kTolerance);
@@ -120,29 +128,29 @@ TEST(LaggedCholesky, LargeDriftRefactorises) {
 }
 
 TEST(LaggedCholesky, UnchangedValuesNeedNoIterations) {
-  const Sparse A = randomSpd(50, 6);
+  const Sparse A = randomSpd(17, 6);
   const Sparse copy = A;
   LaggedCholesky solver;
   solver.analyzePattern(A);
   solver.setMatrix(A);
   solver.setMatrix(copy);
-  Eigen::VectorXd x = Eigen::VectorXd::Ones(50);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(A.rows());
   solver.solveInPlace(x);
   EXPECT_EQ(solver.iterations(), 0);
   EXPECT_EQ(solver.factorizations(), 1);
-  EXPECT_LT(relativeError(x, denseSolve(A, Eigen::VectorXd::Ones(50))), 1e-13);
+  EXPECT_LT(relativeError(x, denseSolve(A, Eigen::VectorXd::Ones(A.rows()))), 1e-13);
 }
 
 TEST(LaggedCholesky, ColumnsAreSolvedTogetherAsSingly) {
-  const Sparse A = randomSpd(70, 7);
+  const Sparse A = randomSpd(24, 7);
   const Sparse B = drifted(A, 1e-2, 8);
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(70, 2);
+  Eigen::Matrix<Real, Eigen::Dynamic, 2> rhs = Eigen::Matrix<Real, Eigen::Dynamic, 2>::Random(A.rows(), 2);
   rhs.col(1).setZero();  // a zero column converges at once and must stay zero
   LaggedCholesky solver;
   solver.analyzePattern(A);
   solver.setMatrix(A);
   solver.setMatrix(B);
-  Eigen::MatrixXd X = rhs;
+  Eigen::Matrix<Real, Eigen::Dynamic, 2> X = rhs;
   solver.solveInPlace(X);
   EXPECT_LT(relativeError(X.col(0), denseSolve(B, rhs.col(0))), 10 * kTolerance);
   EXPECT_EQ(X.col(1).lpNorm<Eigen::Infinity>(), 0);
@@ -150,7 +158,7 @@ TEST(LaggedCholesky, ColumnsAreSolvedTogetherAsSingly) {
 }
 
 TEST(LaggedCholesky, WithoutLaggingEveryMatrixIsFactorised) {
-  const Sparse A = randomSpd(40, 9);
+  const Sparse A = randomSpd(14, 9);
   LaggedCholesky solver(LaggedCholesky::Settings{kTolerance, false});
   solver.analyzePattern(A);
   solver.setMatrix(A);
@@ -159,7 +167,7 @@ TEST(LaggedCholesky, WithoutLaggingEveryMatrixIsFactorised) {
 }
 
 TEST(LaggedCholesky, IndefiniteMatrixIsReportedWhenFactorised) {
-  Sparse A = randomSpd(30, 11);
+  Sparse A = randomSpd(10, 11);
   A.coeffRef(5, 5) = -100;
   LaggedCholesky solver;
   solver.analyzePattern(A);

@@ -74,6 +74,6 @@ void ResistanceMatrix::assemble(const std::vector<PairGeometry>& geometry,
 
 void ResistanceMatrix::solveInPlace(Eigen::VectorXd& b) { solver_.solveInPlace(b); }
 
-void ResistanceMatrix::solveInPlace(Eigen::MatrixXd& B) { solver_.solveInPlace(B); }
+void ResistanceMatrix::solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B) { solver_.solveInPlace(B); }
 
 }  // namespace shearjam

@@ -193,7 +193,7 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   resistance_.assemble(e.pairs, coefficients_);
   if (lubrication_) {
     // Both right-hand sides in one solve: each pass over the factor serves the two.
-    Eigen::MatrixXd forcing(3 * N, 2);
+    Eigen::Matrix<Real, Eigen::Dynamic, 2> forcing(3 * N, 2);
     forcing << e.contactForce, e.strainForcing;
     resistance_.solveInPlace(forcing);
     e.velocityContact = forcing.col(0);

@@ -11,7 +11,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace shearjam {
+namespace shearjam::linalg {
 namespace {
 
 // The particle graph: one node per 3x3 block column, edges between coupled blocks (no self loops),
@@ -585,4 +585,4 @@ void BlockCholesky::solveInPlace(Eigen::Matrix<double, Eigen::Dynamic, 2>& b) co
     for (int a = 0; a < 3; ++a) b.row(3 * Index(perm_[k]) + a) = y.row(3 * k + a);
 }
 
-}  // namespace shearjam
+}  // namespace shearjam::linalg

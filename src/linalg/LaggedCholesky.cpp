@@ -1,8 +1,8 @@
 #include "shearjam/linalg/LaggedCholesky.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
 
 #include "shearjam/core/Errors.hpp"
 
@@ -12,6 +12,12 @@ void LaggedCholesky::analyzePattern(const Sparse& A) {
   factor_.analyzePattern(A);
   A_ = &A;
   haveFactor_ = factorIsCurrent_ = refactorNext_ = false;
+  // Work estimates of the factorisation and of one PCG sweep (two triangular sweeps over L, a
+  // product with A, a few vector operations), in flops.
+  const BlockCholesky::Statistics& s = factor_.statistics();
+  factorCost_ = s.flops;
+  iterationCost_ = 4.0 * static_cast<Real>(s.factorEntries) + 2.0 * static_cast<Real>(A.nonZeros()) +
+                   10.0 * static_cast<Real>(A.rows());
 }
 
 void LaggedCholesky::setMatrix(const Sparse& A) {
@@ -22,85 +28,74 @@ void LaggedCholesky::setMatrix(const Sparse& A) {
 }
 
 void LaggedCholesky::factorize() {
-  factor_.factorize(*A_);
   ++factorizations_;
   refactorNext_ = false;
-  // LDL^T succeeds on indefinite matrices too; positive definite means every pivot D_jj > 0.
-  haveFactor_ = factorIsCurrent_ = factor_.info() == Eigen::Success && factor_.vectorD().minCoeff() > 0;
-  factoredValues_.assign(A_->valuePtr(), A_->valuePtr() + A_->nonZeros());
+  haveFactor_ = factorIsCurrent_ = factor_.factorize(*A_);
   if (!haveFactor_) throw RecoverableError("resistance matrix is not positive definite (Cholesky failed)");
-  // Work estimates from the factor's column counts (left-looking: column j costs c_j^2).
-  const auto& L = factor_.matrixL().nestedExpression();
-  Real flops = 0;
-  for (Index j = 0; j < L.outerSize(); ++j) {
-    const Real c = static_cast<Real>(L.outerIndexPtr()[j + 1] - L.outerIndexPtr()[j]);
-    flops += c * c;
-  }
-  factorCost_ = flops;
-  // Two triangular sweeps over L, a product with A and a few vector operations.
-  iterationCost_ = 4.0 * static_cast<Real>(L.nonZeros()) + 2.0 * static_cast<Real>(A_->nonZeros()) +
-                   10.0 * static_cast<Real>(A_->rows());
+  factoredValues_.assign(A_->valuePtr(), A_->valuePtr() + A_->nonZeros());
 }
 
 int LaggedCholesky::worthwhileIterations() const {
   return static_cast<int>(std::clamp(factorCost_ / iterationCost_, 2.0, 50.0));
 }
 
-void LaggedCholesky::solveInPlace(Eigen::VectorXd& b) {
-  Eigen::MatrixXd B = b;
-  solveInPlace(B);
-  b = B.col(0);
-}
+void LaggedCholesky::solveInPlace(Eigen::VectorXd& b) { solve(b); }
 
-void LaggedCholesky::solveInPlace(Eigen::MatrixXd& B) {
-  solves_ += B.cols();
+void LaggedCholesky::solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B) { solve(B); }
+
+template <int Cols>
+void LaggedCholesky::solve(Eigen::Matrix<Real, Eigen::Dynamic, Cols>& B) {
+  solves_ += Cols;
   if (!factorIsCurrent_) {
     if (conjugateGradients(B, worthwhileIterations())) return;
     factorize();
   }
-  B = factor_.solve(B);
+  factor_.solveInPlace(B);
 }
 
 // Preconditioned conjugate gradients (Hestenes–Stiefel; e.g. Saad, Iterative Methods for Sparse
 // Linear Systems, Alg. 9.1) with M = A_ref from the held factorisation, run on all columns at once
 // so that each sweep over L and A serves every right-hand side. Returns false, leaving B untouched,
 // when some column has not converged within maxIterations.
-bool LaggedCholesky::conjugateGradients(Eigen::MatrixXd& B, int maxIterations) {
+template <int Cols>
+bool LaggedCholesky::conjugateGradients(Eigen::Matrix<Real, Eigen::Dynamic, Cols>& B, int maxIterations) {
+  using Block = Eigen::Matrix<Real, Eigen::Dynamic, Cols>;
   const Sparse& A = *A_;
-  const Index columns = B.cols();
-  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(B.rows(), columns);
-  Eigen::MatrixXd R = B;
-  Eigen::MatrixXd Z = factor_.solve(R);
-  Eigen::MatrixXd P = Z;
-  Eigen::VectorXd rz(columns);
-  std::vector<bool> converged(columns);
-  for (Index c = 0; c < columns; ++c) {
-    rz(c) = R.col(c).dot(Z.col(c));
-    converged[c] = rz(c) == 0;  // a zero right-hand side
+  Block X = Block::Zero(B.rows(), Cols);
+  Block R = B;
+  Block Z = R;
+  factor_.solveInPlace(Z);
+  Block P = Z;
+  std::array<Real, Cols> rz{};
+  std::array<bool, Cols> converged{};
+  for (int c = 0; c < Cols; ++c) {
+    rz[c] = R.col(c).dot(Z.col(c));
+    converged[c] = rz[c] == 0;  // a zero right-hand side
   }
   for (int it = 1; it <= maxIterations; ++it) {
-    const Eigen::MatrixXd Q = A * P;  // both triangles are stored
-    for (Index c = 0; c < columns; ++c) {
+    const Block Q = A * P;  // both triangles are stored
+    for (int c = 0; c < Cols; ++c) {
       if (converged[c]) continue;
       const Real pq = P.col(c).dot(Q.col(c));
       if (!(pq > 0)) return false;  // A not positive definite along p: let the factorisation say so
-      const Real alpha = rz(c) / pq;
+      const Real alpha = rz[c] / pq;
       X.col(c) += alpha * P.col(c);
       R.col(c) -= alpha * Q.col(c);
     }
-    Z = factor_.solve(R);
+    Z = R;
+    factor_.solveInPlace(Z);
     ++iterations_;
     bool all = true;
-    for (Index c = 0; c < columns; ++c) {
+    for (int c = 0; c < Cols; ++c) {
       if (converged[c]) continue;
       // Z = A_ref^-1 R approximates the remaining error A^-1 R.
-      converged[c] = Z.col(c).lpNorm<Eigen::Infinity>() <=
-                     settings_.relativeTolerance * X.col(c).lpNorm<Eigen::Infinity>();
+      converged[c] = Z.col(c).template lpNorm<Eigen::Infinity>() <=
+                     settings_.relativeTolerance * X.col(c).template lpNorm<Eigen::Infinity>();
       if (converged[c]) continue;
       all = false;
       const Real rzNext = R.col(c).dot(Z.col(c));
-      P.col(c) = Z.col(c) + (rzNext / rz(c)) * P.col(c);
-      rz(c) = rzNext;
+      P.col(c) = Z.col(c) + (rzNext / rz[c]) * P.col(c);
+      rz[c] = rzNext;
     }
     if (all) {
       if (4 * it > worthwhileIterations()) refactorNext_ = true;

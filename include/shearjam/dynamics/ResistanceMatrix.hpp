@@ -27,7 +27,7 @@ class ResistanceMatrix {
                 const std::vector<ResistanceCoefficients>& coefficients);
   // b <- R^-1 b, B <- R^-1 B. Throw RecoverableError if R is not positive definite.
   void solveInPlace(Eigen::VectorXd& b);
-  void solveInPlace(Eigen::MatrixXd& B);
+  void solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B);
 
   const Sparse& matrix() const { return R_; }
   const linalg::LaggedCholesky& solver() const { return solver_; }

@@ -19,7 +19,7 @@
 
 #include "shearjam/core/Types.hpp"
 
-namespace shearjam {
+namespace shearjam::linalg {
 
 class BlockCholesky {
  public:
@@ -108,4 +108,4 @@ class BlockCholesky {
   mutable std::vector<double> work_;
 };
 
-}  // namespace shearjam
+}  // namespace shearjam::linalg

@@ -8,15 +8,15 @@
 // current A to the tolerance below (an error estimate, not a residual), never the stale one.
 //
 // The refactorisation policy counts work, not time, so runs stay reproducible: one PCG iteration
-// costs about one triangular solve plus a product with A, a factorisation costs sum_j c_j^2 over
-// the column counts c_j of L. A solve that needs more iterations than a factorisation is worth is
+// costs about one triangular solve plus a product with A, a factorisation what BlockCholesky's
+// symbolic analysis counts. A solve that needs more iterations than a factorisation is worth is
 // abandoned and A refactorised at once; a solve whose iterations cost more than a quarter of a
 // factorisation asks for a fresh factorisation at the next setMatrix.
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <vector>
 
 #include "shearjam/core/Types.hpp"
+#include "shearjam/linalg/BlockCholesky.hpp"
 
 namespace shearjam::linalg {
 
@@ -39,14 +39,14 @@ class LaggedCholesky {
 
   // A new sparsity pattern: symbolic analysis; the next setMatrix factorises.
   void analyzePattern(const Sparse& A);
-  // The matrix of the following solves: same pattern as analysed, both triangles stored, and it
-  // must outlive the solves.
+  // The matrix of the following solves: same pattern as analysed, both triangles stored, 3x3-block
+  // aligned (BlockCholesky), and it must outlive the solves.
   // Factorises when no usable factorisation is held or a refactorisation was asked for.
   void setMatrix(const Sparse& A);
   // b <- A^-1 b, B <- A^-1 B (all columns in one pass). Throw RecoverableError if A is not
   // positive definite.
   void solveInPlace(Eigen::VectorXd& b);
-  void solveInPlace(Eigen::MatrixXd& B);
+  void solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B);
 
   long solves() const { return solves_; }
   long factorizations() const { return factorizations_; }
@@ -54,12 +54,15 @@ class LaggedCholesky {
 
  private:
   void factorize();
-  bool conjugateGradients(Eigen::MatrixXd& B, int maxIterations);
+  template <int Cols>
+  void solve(Eigen::Matrix<Real, Eigen::Dynamic, Cols>& B);
+  template <int Cols>
+  bool conjugateGradients(Eigen::Matrix<Real, Eigen::Dynamic, Cols>& B, int maxIterations);
   int worthwhileIterations() const;
 
   Settings settings_;
   const Sparse* A_ = nullptr;
-  Eigen::SimplicialLDLT<Sparse, Eigen::Lower> factor_;
+  BlockCholesky factor_;
   std::vector<Real> factoredValues_;  // the values of A_ref
   bool haveFactor_ = false;
   bool factorIsCurrent_ = false;  // the factorisation is of A itself
