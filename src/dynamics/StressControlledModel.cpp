@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/dynamics/NewtonSystem.hpp"
@@ -298,10 +299,14 @@ void StressControlledModel::roots(Real, const Real* y, Real* g) {
                                   logRatio(std::abs(e.shearRate), roots_.rateThreshold));
   g[RootIndex::strainLimit] = std::abs(e.strain - roots_.stageStartStrain) - roots_.maxStageStrain;
   if (numRoots() == RootIndex::firstSpring) return;
-  // Stick/slip switches (model.md §4). Inactive functions sit at -1 so that a slot changing owner
-  // or mode never produces a sign change; a sticking spring's g = mu k_n (-h) - k_t |s| is
-  // continuous through contact onset.
-  std::fill(g + RootIndex::firstSpring, g + numRoots(), -1.0);
+  // Stick/slip switches (model.md §4), two functions per slot. A sticking spring has the slip
+  // function g = mu k_n (-h) - k_t |s| and the contact-onset function h; a sliding one the stick
+  // function below (-1 out of contact, so that a sliding contact that opens sticks again). A free
+  // slot sits at (-1, +1), which no owner or mode change turns into a spurious sign change.
+  for (Index slot = 0; slot < layout_.springCapacity; ++slot) {
+    g[RootIndex::firstSpring + 2 * slot] = -1;
+    g[RootIndex::firstSpring + 2 * slot + 1] = slots_.owner(slot).i >= 0 ? -1 : 1;
+  }
   const Real mu = friction_->parameters().friction, kt = friction_->parameters().stiffness;
   const auto& slotOf = slots_.slotOf();
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
@@ -310,6 +315,10 @@ void StressControlledModel::roots(Real, const Real* y, Real* g) {
     const Real s = y[layout_.spring(slot)];
     if (modes_[slot] == SpringMode::Stick) {
       g[RootIndex::firstSpring + 2 * slot] = mu * contact_->stiffness() * (-e.pairs[k].gap) - kt * std::abs(s);
+      // At contact onset the cone has zero radius: g only touches zero there, from below, so it
+      // cannot see a contact that forms sliding (its spring then grew far outside the cone and the
+      // tangential force jumped at the next opening). The gap falling through zero can.
+      g[RootIndex::firstSpring + 2 * slot + 1] = e.pairs[k].gap;
     } else if (NormalContact::inContact(e.pairs[k])) {
       // A sliding spring sticks again when v_t turns inwards faster than the cone moves: the kink
       // of the sliding rule, located here so that Newton never iterates across it.
@@ -328,7 +337,28 @@ bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std:
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const Index slot = slotOf[k];
     if (slot < 0) continue;
-    if (found[RootIndex::firstSpring + 2 * slot] != 0 && modes_[slot] == SpringMode::Stick) {
+    if (found[RootIndex::firstSpring + 2 * slot + 1] != 0 && modes_[slot] == SpringMode::Stick) {
+      // A contact forms. Its spring starts at s = 0 (model.md §4), on the degenerate cone; it slides
+      // from the start when the surfaces move tangentially faster than the cone opens.
+      const PairGeometry& g = e.pairs[k];
+      PairVector pairRates;
+      pairRates << e.rates.segment<3>(3 * g.i), e.rates.segment<3>(3 * g.j);
+      const Real vt = friction_->slidingVelocity(g).apply(pairRates, e.shearRate);
+      const Real cone = friction_->coneRate(g, contact_->stiffness()).apply(pairRates, e.shearRate);
+      Real& s = y[layout_.spring(slot)];
+      if (std::abs(vt) > cone) {
+        modes_[slot] = SpringMode::Slide;
+        ++slipSwitches_;
+        // The sliding rule takes its direction from the sign of s.
+        s = (vt >= 0 ? 1 : -1) * std::numeric_limits<Real>::min();
+        changed = true;
+      } else if (std::abs(s) > tolerances_.spring || g.gap == 0) {
+        // A spring left from an earlier contact is dropped. And CVODE cannot go on from a root
+        // function that is exactly zero (the gap's last bit): restart there.
+        s = 0;
+        changed = true;
+      }
+    } else if (found[RootIndex::firstSpring + 2 * slot] != 0 && modes_[slot] == SpringMode::Stick) {
       modes_[slot] = SpringMode::Slide;
       ++slipSwitches_;
       // Put the spring exactly on the cone |k_t s| = mu F_n.

@@ -1,0 +1,173 @@
+// Stick/slip switches of finite friction at contact onset (model.md §4): the cone has zero radius
+// when a contact forms, so the slip function mu F_n - k_t |s| only touches zero there; the onset is
+// located by the gap instead, and the contact starts sliding when the surfaces move tangentially
+// faster than the cone opens. Then the Coulomb bound |k_t s| <= mu F_n holds along a whole
+// collision.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+#include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/protocol/ShearProtocol.hpp"
+
+namespace shearjam {
+namespace {
+
+constexpr Real kn = 100, kt = 50, mu = 0.5;  // mu k_n / k_t = 1
+
+// Two discs in a large sheared box, contacts and finite friction, no lubrication: out of contact
+// gdot = sigma = 1, the discs move affinely and spin at -gdot/2.
+Scene twoDiscScene(Real ai, Real aj) {
+  Scene scene;
+  scene.lx = scene.ly = 40;
+  scene.radius = {ai, aj};
+  scene.contact = NormalContactParameters{kn};
+  scene.friction = TangentialSpringParameters{kt, mu, 1e-3};
+  return scene;
+}
+
+struct OnsetCase {
+  Real angle;  // of n = r_ij / r, j above i
+  bool slides;
+};
+void PrintTo(const OnsetCase& c, std::ostream* os) { *os << "angle=" << c.angle << (c.slides ? " slides" : " sticks"); }
+
+class ContactOnset : public ::testing::TestWithParam<OnsetCase> {};
+
+// With unit radii and gdot = 1, at contact v_t = 1 - 2 n_y^2 and the cone rate is
+// (mu k_n / k_t) dd/dt = -2 n_x n_y: at 100 and 160 degrees |v_t| exceeds it, at 135 degrees not.
+TEST_P(ContactOnset, GapRootDecidesTheMode) {
+  const OnsetCase c = GetParam();
+  StressControlledModel model(twoDiscScene(1, 1));
+  model.setImposedStress(1);
+  const Vec2 n{std::cos(c.angle), std::sin(c.angle)}, xi{20, 20};
+  auto stateAtGap = [&](Real h) { return model.makeState({xi, xi + (2 + h) * n}, {0, 0}, 0); };
+  std::vector<Real> before = stateAtGap(1e-7), after = stateAtGap(-1e-9);
+  const Index slot = model.springSlots().slotOf().at(0);
+  ASSERT_GE(slot, 0);
+  const Index slip = RootIndex::firstSpring + 2 * slot, onset = slip + 1;
+  std::vector<Real> gBefore(model.numRoots()), gAfter(model.numRoots());
+  model.roots(0, before.data(), gBefore.data());
+  model.roots(0, after.data(), gAfter.data());
+  // The onset function falls through zero (the direction CVODE watches); the slip function of the
+  // spring s = 0 does not.
+  EXPECT_EQ(model.rootDirections()[onset], -1);
+  EXPECT_GT(gBefore[onset], 0);
+  EXPECT_LT(gAfter[onset], 0);
+  EXPECT_LT(gBefore[slip], 0);
+  EXPECT_GE(gAfter[slip], 0);
+
+  std::vector<int> found(model.numRoots(), 0);
+  found[onset] = -1;
+  const Evaluation& e0 = model.evaluate(after.data());
+  const Real vt = model.friction()->slidingVelocity(e0.pairs[0]).apply(
+      (PairVector() << e0.rates.segment<3>(0), e0.rates.segment<3>(3)).finished(), e0.shearRate);
+  EXPECT_NEAR(vt, 1 - 2 * n.y * n.y, 1e-6);
+  const bool restart = model.applySpringRoots(found, after);
+  EXPECT_EQ(restart, c.slides);
+  const Real s = after[model.layout().spring(slot)];
+  if (c.slides) {
+    ASSERT_EQ(model.springMode(slot), SpringMode::Slide);
+    EXPECT_EQ(model.slipSwitches(), 1);
+    // On the (zero) cone, with the direction of v_t.
+    EXPECT_EQ(std::abs(s), std::numeric_limits<Real>::min());
+    EXPECT_EQ(s > 0, vt > 0);
+    // The spring then grows along the cone: ds/dt = sgn(v_t) mu/k_t dF_n/dt.
+    const Evaluation& e = model.evaluate(after.data());
+    EXPECT_GT(e.coneRate[0], 0);
+    EXPECT_DOUBLE_EQ(e.rates(model.layout().spring(slot)), (vt > 0 ? 1 : -1) * e.coneRate[0]);
+  } else {
+    EXPECT_EQ(model.springMode(slot), SpringMode::Stick);
+    EXPECT_EQ(model.slipSwitches(), 0);
+    EXPECT_EQ(s, 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Angles, ContactOnset,
+                         ::testing::Values(OnsetCase{100 * M_PI / 180, true}, OnsetCase{160 * M_PI / 180, true},
+                                           OnsetCase{135 * M_PI / 180, false}));
+
+// A spring left over from an earlier contact (it relaxes out of contact, but not at once) is
+// dropped when the contact forms: the cone has no room for it.
+TEST(ContactOnsetSpring, LeftoverSpringIsDropped) {
+  StressControlledModel model(twoDiscScene(1, 1));
+  model.setImposedStress(1);
+  const Real angle = 135 * M_PI / 180;
+  const Vec2 n{std::cos(angle), std::sin(angle)}, xi{20, 20};
+  std::vector<Real> y = model.makeState({xi, xi + (2 - 1e-9) * n}, {0, 0}, 0);
+  const Index slot = model.springSlots().slotOf().at(0);
+  y[model.layout().spring(slot)] = 1e-3;
+  std::vector<int> found(model.numRoots(), 0);
+  found[RootIndex::firstSpring + 2 * slot + 1] = -1;
+  EXPECT_TRUE(model.applySpringRoots(found, y));
+  EXPECT_EQ(y[model.layout().spring(slot)], 0.0);
+  EXPECT_EQ(model.springMode(slot), SpringMode::Stick);
+}
+
+// CVODE cannot go on from a root function that is exactly zero (CV_ILL_INPUT "root found at and
+// very near t"), and a gap can be exactly zero: then the model asks for a restart.
+TEST(ContactOnsetSpring, ExactlyZeroGapRestarts) {
+  StressControlledModel model(twoDiscScene(2.5, 2.5));
+  model.setImposedStress(1);
+  std::vector<Real> y = model.makeState({{20, 20}, {17, 24}}, {0, 0}, 0);  // r = (-3, 4), |r| = 5
+  const Evaluation& e = model.evaluate(y.data());
+  ASSERT_EQ(e.pairs[0].gap, 0.0);
+  const Index slot = model.springSlots().slotOf().at(0);
+  std::vector<int> found(model.numRoots(), 0);
+  found[RootIndex::firstSpring + 2 * slot + 1] = -1;
+  // n = (-0.6, 0.8): v_t = -3.2 + 2.5 = -0.7, cone rate 2.4: it sticks, and restarts all the same.
+  EXPECT_TRUE(model.applySpringRoots(found, y));
+  EXPECT_EQ(model.springMode(slot), SpringMode::Stick);
+}
+
+// Observes every step: the worst excess of |k_t s| over mu F_n among contacts, and whether a contact
+// was seen at all.
+class CoulombBound : public ProtocolObserver {
+ public:
+  explicit CoulombBound(const StressControlledModel& m) : model_(m) {}
+  void onSample(const Sample& s) override {
+    const Evaluation& e = *s.evaluation;
+    const auto& slotOf = model_.springSlots().slotOf();
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      if (slotOf[k] < 0 || !NormalContact::inContact(e.pairs[k])) continue;
+      ++contactSamples;
+      const Real spring = kt * std::abs(e.state[model_.layout().spring(slotOf[k])]);
+      worstExcess = std::max(worstExcess, spring - mu * model_.contact()->normalForce(e.pairs[k]));
+      maxNormalForce = std::max(maxNormalForce, model_.contact()->normalForce(e.pairs[k]));
+    }
+  }
+  const StressControlledModel& model_;
+  Real worstExcess = -1, maxNormalForce = 0;
+  long contactSamples = 0;
+};
+
+// A whole oblique collision under shear, integrated: the contact forms sliding (at 100 degrees),
+// slides along the cone and separates. Before the onset root existed the spring stuck from onset
+// on and grew with v_t far outside the cone.
+TEST(ContactOnsetSpring, CollisionKeepsCoulombBound) {
+  StressControlledModel model(twoDiscScene(1, 1));
+  const Real angle = 100 * M_PI / 180;
+  const Vec2 n{std::cos(angle), std::sin(angle)}, xi{20, 20};
+  const std::vector<Real> y0 = model.makeState({xi, xi + 2.01 * n}, {0, 0}, 0);
+  StagePlan plan;
+  plan.stresses = {1};
+  plan.maxStageStrain = 0.5;
+  plan.sampleSteps = 1;
+  integrate::IntegratorSettings settings;
+  ShearProtocol protocol(model, settings, plan);
+  CoulombBound bound(model);
+  protocol.addObserver(bound);
+  const ProtocolResult r = protocol.run(y0);
+  ASSERT_EQ(r.stages.size(), 1u);
+  EXPECT_EQ(r.stages[0].end, StageEnd::StrainLimit);
+  EXPECT_GT(model.slipSwitches(), 0);
+  ASSERT_GT(bound.contactSamples, 10);
+  EXPECT_GT(bound.maxNormalForce, 1e-3);
+  // Within the spring tolerance (1e-3 mu F / k_t, times k_t) of the cone.
+  EXPECT_LT(bound.worstExcess, 1e-3 * mu) << "a sticking spring outside the Coulomb cone";
+}
+
+}  // namespace
+}  // namespace shearjam
