@@ -14,6 +14,26 @@ namespace {
 struct RunOutcome {
   ProtocolResult result;
   long slipSwitches = 0;
+  // Finite friction: the largest k_t |s| - mu F_n over the contacts of every sample.
+  Real worstCoulombExcess = -1;
+};
+
+class CoulombWatch : public ProtocolObserver {
+ public:
+  explicit CoulombWatch(const StressControlledModel& m) : model_(m) {}
+  void onSample(const Sample& s) override {
+    if (!model_.friction() || !model_.friction()->finiteFriction()) return;
+    const Evaluation& e = *s.evaluation;
+    const auto& slotOf = model_.springSlots().slotOf();
+    const Real mu = model_.friction()->parameters().friction, kt = model_.friction()->parameters().stiffness;
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      if (slotOf[k] < 0 || !NormalContact::inContact(e.pairs[k])) continue;
+      const Real spring = kt * std::abs(e.state[model_.layout().spring(slotOf[k])]);
+      worst = std::max(worst, spring - mu * model_.contact()->normalForce(e.pairs[k]));
+    }
+  }
+  const StressControlledModel& model_;
+  Real worst = -1;
 };
 
 RunOutcome runCase(std::vector<std::string> overrides) {
@@ -23,9 +43,12 @@ RunOutcome runCase(std::vector<std::string> overrides) {
   setup.initial = app::makeInitialConfiguration(c, setup.scene);
   StressControlledModel model(setup.scene);
   ShearProtocol protocol(model, setup.integrator, setup.plan);
+  CoulombWatch watch(model);
+  protocol.addObserver(watch);
   RunOutcome run;
   run.result = protocol.run(model.makeState(setup.initial.position, setup.initial.angle, setup.initial.strain));
   run.slipSwitches = model.slipSwitches();
+  run.worstCoulombExcess = watch.worst;
   return run;
 }
 
@@ -83,11 +106,25 @@ TEST(EndToEndHardCases, SmallLubricationRegularisation) {
   EXPECT_TRUE(r.result.stages[0].jammed());
 }
 
-// Only to strain 0.04: beyond it this seed stalls (steps of 1e-7 without roots; see issue notes).
+// Finite friction through a whole stage (seed 1 of the default case). It used to stall at strain
+// 0.054: a contact that had formed sliding, without a slip switch, grazed h = 0 with its spring
+// 37 times outside the Coulomb cone, so the tangential force jumped by ~7 at every touch. The
+// stage ends at strain 0.1, twice that far (it jams at 0.169 after 3700 steps; 0.1 takes 1400).
 TEST(EndToEndHardCases, SlidingFriction) {
-  const RunOutcome r = runCase({"system.area_fraction=0.82", "effects.friction=0.5", "protocol.stage=1", "protocol.max_strain=0.04"});
+  // A step budget, so that a stall fails in seconds (a failure throws).
+  const RunOutcome r = runCase({"system.area_fraction=0.82", "effects.friction=0.5", "protocol.stage=1",
+                                "protocol.max_strain=0.1", "integrator.max_steps=5000"});
+  ASSERT_EQ(r.result.stages.size(), 1u);
+  const StageResult& s = r.result.stages[0];
+  EXPECT_TRUE(s.end == StageEnd::Jammed || s.end == StageEnd::StrainLimit);
+  if (s.end == StageEnd::StrainLimit) {
+    EXPECT_NEAR(s.strain, 0.1, 1e-6);  // located by the strain-limit root
+  }
   EXPECT_GT(r.slipSwitches, 0);  // contacts did slide
   EXPECT_GT(r.result.counters.restarts, 0);
+  // Springs stay on or inside the cone, up to the integration drift of sliding springs (their
+  // tolerance is 1e-3 mu F / k_t; seen: 0.04 at normal forces up to 28, F_n = k_n d).
+  EXPECT_LT(r.worstCoulombExcess, 0.2);
 }
 
 }  // namespace
