@@ -1,6 +1,6 @@
 // Micro-benchmarks of one model evaluation and its parts at phi = 0.8 (lubrication, contacts and
 // mu = infinity springs): pair-list rebuild, the full evaluation (forces, R assembly, Cholesky,
-// both solves, shear rate, rates), an evaluation next to a factorised state (CG on R), the stress breakdown, and one Newton setup (linearisation,
+// both solves, shear rate, rates), the stress breakdown, and one Newton setup (linearisation,
 // bordered matrix, KLU factorisation). Run: build/shearjam_bench (see docs/performance.md).
 #include <benchmark/benchmark.h>
 
@@ -20,10 +20,9 @@ struct Fixture {
   std::vector<Vec2> positions;
 };
 
-// lagging = false: R is factorised at every evaluation (the full cost of one evaluation).
-Fixture& fixture(int n, bool lagging = false) {
-  static std::map<std::pair<int, bool>, Fixture> cache;
-  auto it = cache.find({n, lagging});
+Fixture& fixture(int n) {
+  static std::map<int, Fixture> cache;
+  auto it = cache.find(n);
   if (it != cache.end()) return it->second;
   PackingSettings ps;
   ps.particles = n;
@@ -38,13 +37,11 @@ Fixture& fixture(int n, bool lagging = false) {
   scene.contact = NormalContactParameters{2000};
   scene.friction = TangentialSpringParameters{1000, std::numeric_limits<Real>::infinity(), 1e-3, 2e-4};
   Fixture f;
-  linalg::LaggedCholesky::Settings solver;
-  solver.lagging = lagging;
-  f.model = std::make_unique<StressControlledModel>(scene, solver);
+  f.model = std::make_unique<StressControlledModel>(scene);
   f.positions = p.position;
   f.y = f.model->makeState(p.position, std::vector<Real>(n, 0.0), 0.0);
   f.model->setImposedStress(1);
-  return cache.emplace(std::make_pair(n, lagging), std::move(f)).first->second;
+  return cache.emplace(n, std::move(f)).first->second;
 }
 
 void BM_Evaluation(benchmark::State& state) {
@@ -56,26 +53,6 @@ void BM_Evaluation(benchmark::State& state) {
     f.model->rhs(0, f.y.data(), ydot.data());
     benchmark::DoNotOptimize(ydot.data());
   }
-  state.SetComplexityN(state.range(0));
-}
-
-// An evaluation at a state next to the one whose R was factorised (every position moved by 1e-6 a,
-// the size of a Newton correction): R is solved by CG preconditioned with the held factorisation.
-void BM_EvaluationNearbyState(benchmark::State& state) {
-  Fixture& f = fixture(static_cast<int>(state.range(0)), true);
-  std::vector<Real> ydot(f.y.size());
-  const StateLayout& layout = f.model->layout();
-  f.model->rhs(0, f.y.data(), ydot.data());  // factorises R at the reference state
-  Real sign = 1;
-  const long sweepsBefore = f.model->resistance().solver().iterations();
-  for (auto _ : state) {
-    for (Index i = 0; i < layout.particles; ++i) f.y[layout.x(i)] += sign * 1e-6 * ((i % 3) - 1.0);
-    sign = -sign;
-    f.model->rhs(0, f.y.data(), ydot.data());
-    benchmark::DoNotOptimize(ydot.data());
-  }
-  state.counters["cg_sweeps"] = benchmark::Counter(
-      static_cast<double>(f.model->resistance().solver().iterations() - sweepsBefore), benchmark::Counter::kAvgIterations);
   state.SetComplexityN(state.range(0));
 }
 
@@ -105,7 +82,6 @@ void BM_NewtonSetup(benchmark::State& state) {
 
 BENCHMARK(BM_PairListRebuild)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
 BENCHMARK(BM_Evaluation)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
-BENCHMARK(BM_EvaluationNearbyState)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
 BENCHMARK(BM_StressBreakdown)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
 BENCHMARK(BM_NewtonSetup)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
 

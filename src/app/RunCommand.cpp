@@ -198,11 +198,6 @@ int runCommand(const std::vector<std::string>& args) {
   summary.set("stages", stagesJson(result.stages));
   summary.set("solver", countersJson(result.counters, result.factorizations));
   summary.set("pair_list_builds", result.pairListBuilds);
-  io::JsonValue resistance = io::JsonValue::object();
-  resistance.set("solves", result.resistanceSolves);
-  resistance.set("factorizations", result.resistanceFactorizations);
-  resistance.set("cg_iterations", result.resistanceIterations);
-  summary.set("resistance_solver", resistance);
   summary.set("wall_seconds", wall);
   summary.set("peak_rss_mb", peakRssMegabytes());
   io::writeFileAtomically(dir / "summary.json", summary.dump(1));

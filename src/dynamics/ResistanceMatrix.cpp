@@ -1,10 +1,11 @@
 #include "shearjam/dynamics/ResistanceMatrix.hpp"
 
+#include "shearjam/core/Errors.hpp"
+
 namespace shearjam {
 
-ResistanceMatrix::ResistanceMatrix(std::vector<Real> radius, std::optional<Lubrication> lubrication,
-                                   linalg::LaggedCholesky::Settings solverSettings)
-    : radius_(std::move(radius)), lubrication_(std::move(lubrication)), solver_(solverSettings) {}
+ResistanceMatrix::ResistanceMatrix(std::vector<Real> radius, std::optional<Lubrication> lubrication)
+    : radius_(std::move(radius)), lubrication_(std::move(lubrication)) {}
 
 ResistanceMatrix::BlockSlots ResistanceMatrix::blockSlots(Index bi, Index bj) const {
   BlockSlots slots{};
@@ -42,10 +43,10 @@ void ResistanceMatrix::setPattern(const std::vector<PairIndex>& pairs) {
   offDiagonal_.clear();
   if (lubrication_)
     for (const PairIndex& p : pairs) offDiagonal_.push_back({blockSlots(p.i, p.j), blockSlots(p.j, p.i)});
-  solver_.analyzePattern(R_);
+  cholesky_.analyzePattern(R_);
 }
 
-void ResistanceMatrix::assemble(const std::vector<PairGeometry>& geometry,
+void ResistanceMatrix::assembleAndFactorize(const std::vector<PairGeometry>& geometry,
                                             const std::vector<ResistanceCoefficients>& coefficients) {
   Real* v = R_.valuePtr();
   std::fill(v, v + R_.nonZeros(), 0.0);
@@ -69,11 +70,13 @@ void ResistanceMatrix::assemble(const std::vector<PairGeometry>& geometry,
             for (int c = 0; c < 3; ++c) v[(*target[a][b])[3 * r + c]] += m(3 * a + r, 3 * b + c);
     }
   }
-  solver_.setMatrix(R_);
+  ++factorizations_;
+  if (!cholesky_.factorize(R_))
+    throw RecoverableError("resistance matrix is not positive definite (Cholesky failed)");
 }
 
-void ResistanceMatrix::solveInPlace(Eigen::VectorXd& b) { solver_.solveInPlace(b); }
+void ResistanceMatrix::solveInPlace(Eigen::VectorXd& b) const { cholesky_.solveInPlace(b); }
 
-void ResistanceMatrix::solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B) { solver_.solveInPlace(B); }
+void ResistanceMatrix::solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B) const { cholesky_.solveInPlace(B); }
 
 }  // namespace shearjam

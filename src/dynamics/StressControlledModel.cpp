@@ -13,12 +13,12 @@ namespace shearjam {
 // Relative step inside the Coulomb cone taken by a sliding contact that sticks again.
 constexpr Real kStickMargin = 1e-3;
 
-StressControlledModel::StressControlledModel(Scene scene, linalg::LaggedCholesky::Settings resistanceSolver)
+StressControlledModel::StressControlledModel(Scene scene)
     : scene_(std::move(scene)),
       box_(scene_.lx, scene_.ly),
       lubrication_(scene_.lubrication ? std::optional<Lubrication>(Lubrication(*scene_.lubrication))
                                       : std::nullopt),
-      resistance_(scene_.radius, lubrication_, resistanceSolver),
+      resistance_(scene_.radius, lubrication_),
       newton_(std::make_unique<NewtonSystem>()) {
   if (scene_.radius.empty()) throw InputError("the scene has no particles");
   if (scene_.contact) contact_.emplace(*scene_.contact);
@@ -191,7 +191,7 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
     }
   }
 
-  resistance_.assemble(e.pairs, coefficients_);
+  resistance_.assembleAndFactorize(e.pairs, coefficients_);
   if (lubrication_) {
     // Both right-hand sides in one solve: each pass over the factor serves the two.
     Eigen::Matrix<Real, Eigen::Dynamic, 2> forcing(3 * N, 2);
@@ -412,7 +412,7 @@ integrate::StepRequest StressControlledModel::afterStep(Real, const Real* y) {
 }
 
 long StressControlledModel::factorizations() const {
-  return resistance_.solver().factorizations() + newton_->factorizations();
+  return resistance_.factorizations() + newton_->factorizations();
 }
 
 std::vector<ParameterDecl> toleranceParameters() {

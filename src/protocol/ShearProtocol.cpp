@@ -43,10 +43,6 @@ ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<S
   result.counters = integrator.counters();
   result.factorizations = model_.factorizations();
   result.pairListBuilds = model_.pairListBuilds();
-  const linalg::LaggedCholesky& rSolver = model_.resistance().solver();
-  result.resistanceSolves = rSolver.solves();
-  result.resistanceFactorizations = rSolver.factorizations();
-  result.resistanceIterations = rSolver.iterations();
   result.finalState = position_.state;
   result.finalTime = position_.time;
   integrator_ = nullptr;

@@ -1,13 +1,13 @@
 #pragma once
 // The resistance matrix R = R_drag + sum over pairs R_lub (model.md §3) on the pattern of the pair
-// list, and its solver. The pattern (and the fill-reducing ordering) is set once per neighbour-list
-// rebuild; values are refilled per configuration and solved with a Cholesky factorisation that is
-// renewed only when R has drifted enough to make that worthwhile (linalg/LaggedCholesky.hpp).
+// list, with its sparse Cholesky factorisation (linalg/BlockCholesky.hpp). The pattern (and the
+// fill-reducing ordering) is set once per neighbour-list rebuild; values are refilled and
+// refactorised per configuration.
 #include <Eigen/SparseCore>
 #include <optional>
 #include <vector>
 
-#include "shearjam/linalg/LaggedCholesky.hpp"
+#include "shearjam/linalg/BlockCholesky.hpp"
 #include "shearjam/physics/Lubrication.hpp"
 
 namespace shearjam {
@@ -16,21 +16,20 @@ class ResistanceMatrix {
  public:
   using Sparse = Eigen::SparseMatrix<Real>;
 
-  ResistanceMatrix(std::vector<Real> radius, std::optional<Lubrication> lubrication,
-                   linalg::LaggedCholesky::Settings solverSettings = {});
+  ResistanceMatrix(std::vector<Real> radius, std::optional<Lubrication> lubrication);
 
   // New pair list: new pattern, new symbolic analysis.
   void setPattern(const std::vector<PairIndex>& pairs);
-  // Fill R for the geometries of the pairs given to setPattern (same order); the following solves
-  // are with this R.
-  void assemble(const std::vector<PairGeometry>& geometry,
-                const std::vector<ResistanceCoefficients>& coefficients);
-  // b <- R^-1 b, B <- R^-1 B. Throw RecoverableError if R is not positive definite.
-  void solveInPlace(Eigen::VectorXd& b);
-  void solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B);
+  // Fill R for the geometries of the pairs given to setPattern (same order) and factorise it.
+  // Throws RecoverableError if R is not positive definite.
+  void assembleAndFactorize(const std::vector<PairGeometry>& geometry,
+                            const std::vector<ResistanceCoefficients>& coefficients);
+  // b <- R^-1 b, B <- R^-1 B (both columns in one pass over the factor).
+  void solveInPlace(Eigen::VectorXd& b) const;
+  void solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B) const;
 
   const Sparse& matrix() const { return R_; }
-  const linalg::LaggedCholesky& solver() const { return solver_; }
+  long factorizations() const { return factorizations_; }
 
  private:
   using BlockSlots = std::array<Index, 9>;  // positions in R's value array of a 3x3 block
@@ -41,7 +40,8 @@ class ResistanceMatrix {
   Sparse R_;
   std::vector<BlockSlots> diagonal_;                 // per particle
   std::vector<std::array<BlockSlots, 2>> offDiagonal_;  // per pair: (i, j) and (j, i)
-  linalg::LaggedCholesky solver_;
+  linalg::BlockCholesky cholesky_;
+  long factorizations_ = 0;
 };
 
 }  // namespace shearjam

@@ -44,8 +44,7 @@ struct ToleranceSettings {
 
 class StressControlledModel final : public integrate::OdeSystem {
  public:
-  // resistanceSolver.lagging = false factorises R at every evaluation (benchmarks, test oracles).
-  explicit StressControlledModel(Scene scene, linalg::LaggedCholesky::Settings resistanceSolver = {});
+  explicit StressControlledModel(Scene scene);
   ~StressControlledModel() override;
 
   // The initial state for given unwrapped centres, angles and strain; builds the pair list.

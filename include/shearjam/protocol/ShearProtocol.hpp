@@ -46,8 +46,6 @@ struct ProtocolResult {
   integrate::SolverCounters counters;
   long factorizations = 0;
   long pairListBuilds = 0;
-  // The resistance-matrix solver (linalg/LaggedCholesky.hpp): solves, factorisations, PCG iterations.
-  long resistanceSolves = 0, resistanceFactorizations = 0, resistanceIterations = 0;
   std::vector<Real> finalState;
   Real finalTime = 0;
 };
