@@ -176,3 +176,33 @@ TEST(KluSolverTest, MovedSolverKeepsFactorisation) {
   third = std::move(second);
   EXPECT_TRUE(third.factored());
 }
+
+// An arrow matrix (dense first row and column): eliminating the dense unknown first fills L and U
+// completely, eliminating it last creates no fill. A given order is used, and solves correctly.
+TEST(KluSolverTest, GivenOrderingIsUsed) {
+  const long n = 30;
+  Dense a(n, std::vector<Real>(n, 0.0));
+  for (long i = 0; i < n; ++i) {
+    a[i][i] = 10;
+    if (i > 0) a[0][i] = a[i][0] = 1;
+  }
+  const CscMatrix A = toCsc(a);
+  std::vector<Real> x(n);
+  for (long i = 0; i < n; ++i) x[i] = 0.1 * static_cast<Real>(i) - 1;
+  auto factorEntriesWith = [&](std::vector<long> order) {
+    KluSolver klu;
+    klu.setOrdering(std::move(order));
+    klu.factor(A);
+    std::vector<Real> b = multiply(A, x);
+    klu.solve(b.data());
+    expectNear(b, x, 1e-13);
+    return klu.factorNonZeros();
+  };
+  std::vector<long> denseFirst(n), denseLast(n);
+  for (long k = 0; k < n; ++k) {
+    denseFirst[k] = k;
+    denseLast[k] = (k + 1) % n;
+  }
+  EXPECT_EQ(factorEntriesWith(denseLast), 2 * (2 * n - 1));  // L and U are each half the arrow, diagonal included
+  EXPECT_GT(factorEntriesWith(denseFirst), n * n / 2);
+}

@@ -20,6 +20,7 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
   relaxationRate_ = friction ? 1 / friction->parameters().relaxationTime : 0;
 
   R_ = model.resistance().matrix();
+  if (patternVersion != builtPatternVersion_) klu_.setOrdering(eliminationOrder(model.resistance().ordering()));
   // c = R_FE:E_hat + R u_hat with u_hat = (y_i, 0, -1/2) per particle.
   Eigen::VectorXd uhat = Eigen::VectorXd::Zero(3 * particles_);
   for (Index i = 0; i < particles_; ++i) {
@@ -175,6 +176,21 @@ void NewtonSystem::emitEntries(Real gamma, Emit&& emit) const {
   }
   for (Index col = 0; col < strainCol; ++col) emit(strainCol, col, -gamma * gradient_(col));
   emit(strainCol, strainCol, 1 - gamma * gradient_(strainCol));
+}
+
+// KLU's fill-reducing order for the Newton matrix, from R's (nested dissection on the particle
+// graph, which AMD on the scalar matrix does not match: 1.3-1.7x the operations): the spring rows
+// first (each couples only its pair's two particles, already coupled through R, so eliminating
+// them creates no fill), then the particles in R's order, three unknowns each, then the strain,
+// whose row and column are dense.
+std::vector<long> NewtonSystem::eliminationOrder(const std::vector<int>& particleOrder) const {
+  std::vector<long> order;
+  order.reserve(n_);
+  for (Index s = 0; s < springs_; ++s) order.push_back(3 * particles_ + s);
+  for (int p : particleOrder)
+    for (int c = 0; c < 3; ++c) order.push_back(3 * p + c);
+  order.push_back(n_ - 1);
+  return order;
 }
 
 void NewtonSystem::buildPattern() {

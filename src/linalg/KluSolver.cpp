@@ -85,7 +85,12 @@ void KluSolver::analyze(const CscMatrix& A) {
   checkShape(A);
   forgetPattern();
   State& s = state();
-  s.symbolic = klu_l_analyze(A.cols, mutableIndices(A.colPtr), mutableIndices(A.rowIdx), &s.common);
+  if (static_cast<long>(ordering_.size()) == A.cols) {
+    s.symbolic = klu_l_analyze_given(A.cols, mutableIndices(A.colPtr), mutableIndices(A.rowIdx), ordering_.data(),
+                                     ordering_.data(), &s.common);
+  } else {
+    s.symbolic = klu_l_analyze(A.cols, mutableIndices(A.colPtr), mutableIndices(A.rowIdx), &s.common);
+  }
   if (!s.symbolic) throwKluFailure("analyze", s.common.status, A.cols);
   analysedColPtr_ = A.colPtr;
   analysedRowIdx_ = A.rowIdx;
@@ -172,6 +177,11 @@ Real KluSolver::pivotRatio() const {
   State& s = state();
   if (!klu_l_rcond(s.symbolic, s.numeric, &s.common)) return 0;
   return s.common.rcond;
+}
+
+long KluSolver::factorNonZeros() const {
+  if (!state_ || !state_->numeric) return 0;
+  return static_cast<long>(state_->numeric->lnz) + static_cast<long>(state_->numeric->unz);
 }
 
 }  // namespace shearjam::linalg

@@ -64,6 +64,7 @@ class NewtonSystem {
   template <class Emit>
   void emitEntries(Real gamma, Emit&& emit) const;
   void buildPattern();
+  std::vector<long> eliminationOrder(const std::vector<int>& particleOrder) const;
 
   bool linearised_ = false;
   long patternVersion_ = -1;

@@ -30,6 +30,8 @@ class ResistanceMatrix {
 
   const Sparse& matrix() const { return R_; }
   long factorizations() const { return factorizations_; }
+  // The elimination order of the particles in R's factorisation (see BlockCholesky::ordering).
+  const std::vector<int>& ordering() const { return cholesky_.ordering(); }
 
  private:
   using BlockSlots = std::array<Index, 9>;  // positions in R's value array of a 3x3 block

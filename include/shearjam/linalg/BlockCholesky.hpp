@@ -66,6 +66,9 @@ class BlockCholesky {
   void solveInPlace(Eigen::Matrix<double, Eigen::Dynamic, 2>& b) const;
 
   const Statistics& statistics() const { return stats_; }
+  // The elimination order of the block columns chosen by analyzePattern: ordering()[k] is the
+  // block column eliminated k-th.
+  const std::vector<int>& ordering() const { return perm_; }
   Index rows() const { return 3 * nb_; }
 
  private:

@@ -27,6 +27,9 @@ class KluSolver {
 
   // Symbolic analysis (ordering) of A's pattern; frees any previous symbolic and numeric objects.
   void analyze(const CscMatrix& A);
+  // A fill-reducing order for the next analyze (KLU's klu_analyze_given: symmetric permutation,
+  // order[k] = column eliminated k-th); empty: KLU's own AMD ordering.
+  void setOrdering(std::vector<long> order) { ordering_ = std::move(order); }
 
   // Numeric factorisation of A. Analyses first if there is no symbolic object; refactors on the old
   // pivot order when a numeric factorisation exists and falls back to a fresh pivoting factorisation
@@ -50,6 +53,8 @@ class KluSolver {
   long solves() const { return solves_; }
   // Reciprocal pivot-ratio estimate min|U_ii| / max|U_ii| of the current factorisation.
   Real pivotRatio() const;
+  // Entries of L and U in the current factorisation (0 when not factored).
+  long factorNonZeros() const;
 
  private:
   struct State;  // KLU's common/symbolic/numeric objects; keeps <klu.h> out of this header
@@ -59,6 +64,7 @@ class KluSolver {
   bool refactorInPlace(const CscMatrix& A);
 
   mutable std::unique_ptr<State> state_;
+  std::vector<long> ordering_;
   std::vector<long> analysedColPtr_, analysedRowIdx_;
   long factorizations_ = 0, fullFactorizations_ = 0;
   mutable long solves_ = 0;
