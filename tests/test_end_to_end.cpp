@@ -108,18 +108,15 @@ TEST(EndToEndHardCases, SmallLubricationRegularisation) {
 
 // Finite friction through a whole stage (seed 1 of the default case). It used to stall at strain
 // 0.054: a contact that had formed sliding, without a slip switch, grazed h = 0 with its spring
-// 37 times outside the Coulomb cone, so the tangential force jumped by ~7 at every touch. The
-// stage ends at strain 0.1, twice that far (it jams at 0.169 after 3700 steps; 0.1 takes 1400).
+// 37 times outside the Coulomb cone, so the tangential force jumped by ~7 at every touch. Now the
+// stage runs to its jammed state (strain 0.169, about 3700 steps).
 TEST(EndToEndHardCases, SlidingFriction) {
   // A step budget, so that a stall fails in seconds (a failure throws).
   const RunOutcome r = runCase({"system.area_fraction=0.82", "effects.friction=0.5", "protocol.stage=1",
-                                "protocol.max_strain=0.1", "integrator.max_steps=5000"});
+                                "integrator.max_steps=6000"});
   ASSERT_EQ(r.result.stages.size(), 1u);
   const StageResult& s = r.result.stages[0];
-  EXPECT_TRUE(s.end == StageEnd::Jammed || s.end == StageEnd::StrainLimit);
-  if (s.end == StageEnd::StrainLimit) {
-    EXPECT_NEAR(s.strain, 0.1, 1e-6);  // located by the strain-limit root
-  }
+  EXPECT_EQ(s.end, StageEnd::Jammed);
   EXPECT_GT(r.slipSwitches, 0);  // contacts did slide
   EXPECT_GT(r.result.counters.restarts, 0);
   // Springs stay on or inside the cone, up to the integration drift of sliding springs (their
