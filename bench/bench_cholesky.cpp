@@ -15,8 +15,7 @@
 #include <limits>
 #include <map>
 
-#include "shearjam/dynamics/StressControlledModel.hpp"
-#include "shearjam/geometry/RandomPacking.hpp"
+#include "../tests/TestScenes.hpp"
 #include "shearjam/linalg/BlockCholesky.hpp"
 
 namespace shearjam {
@@ -35,24 +34,9 @@ const System& resistanceSystem(int n) {
   static std::map<int, System> cache;
   auto it = cache.find(n);
   if (it != cache.end()) return it->second;
-  PackingSettings ps;
-  ps.particles = n;
-  ps.areaFraction = 0.8;
-  ps.seed = 7;
-  const Packing p = makeRandomPacking(ps);
-  Scene scene;
-  scene.lx = p.lx;
-  scene.ly = p.ly;
-  scene.radius = p.radius;
-  scene.lubrication = LubricationParameters{};
-  scene.contact = NormalContactParameters{2000};
-  scene.friction = TangentialSpringParameters{1000, std::numeric_limits<Real>::infinity(), 1e-3, 2e-4};
-  StressControlledModel model(scene);
-  const std::vector<Real> y = model.makeState(p.position, std::vector<Real>(n, 0.0), 0.0);
-  model.setImposedStress(1);
-  model.evaluate(y.data());
+  const testing::PackedModel m = testing::packedModel(n, 0.8, 7);
   System s;
-  s.R = model.resistance().matrix();
+  s.R = m.model->resistance().matrix();
   s.b1 = Eigen::VectorXd::LinSpaced(s.R.rows(), -1.0, 1.0);
   s.b2 = Eigen::VectorXd::Ones(s.R.rows());
   return cache.emplace(n, std::move(s)).first->second;

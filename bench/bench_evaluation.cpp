@@ -8,40 +8,18 @@
 #include <memory>
 
 #include "shearjam/dynamics/StressBreakdown.hpp"
-#include "shearjam/dynamics/StressControlledModel.hpp"
-#include "shearjam/geometry/RandomPacking.hpp"
+#include "../tests/TestScenes.hpp"
 
 namespace shearjam {
 namespace {
 
-struct Fixture {
-  std::unique_ptr<StressControlledModel> model;
-  std::vector<Real> y;
-  std::vector<Vec2> positions;
-};
+using Fixture = testing::PackedModel;
 
 Fixture& fixture(int n) {
   static std::map<int, Fixture> cache;
   auto it = cache.find(n);
   if (it != cache.end()) return it->second;
-  PackingSettings ps;
-  ps.particles = n;
-  ps.areaFraction = 0.8;
-  ps.seed = 7;
-  const Packing p = makeRandomPacking(ps);
-  Scene scene;
-  scene.lx = p.lx;
-  scene.ly = p.ly;
-  scene.radius = p.radius;
-  scene.lubrication = LubricationParameters{};
-  scene.contact = NormalContactParameters{2000};
-  scene.friction = TangentialSpringParameters{1000, std::numeric_limits<Real>::infinity(), 1e-3, 2e-4};
-  Fixture f;
-  f.model = std::make_unique<StressControlledModel>(scene);
-  f.positions = p.position;
-  f.y = f.model->makeState(p.position, std::vector<Real>(n, 0.0), 0.0);
-  f.model->setImposedStress(1);
-  return cache.emplace(n, std::move(f)).first->second;
+  return cache.emplace(n, testing::packedModel(n, 0.8, 7)).first->second;
 }
 
 void BM_Evaluation(benchmark::State& state) {

@@ -92,3 +92,42 @@ inline PairGeometry pairWithSeparation(Vec2 r, Real ai, Real aj) {
 }
 
 }  // namespace shearjam::testing
+
+// --- Shared with the benchmarks (bench/): the model of a FIRE-relaxed random packing with every
+// effect at its case-file default (lubrication, k_n = 2000, mu = infinity springs), evaluated at
+// imposed stress 1.
+#include <memory>
+
+#include "shearjam/geometry/RandomPacking.hpp"
+
+namespace shearjam::testing {
+
+struct PackedModel {
+  std::unique_ptr<StressControlledModel> model;
+  std::vector<Real> y;
+  std::vector<Vec2> positions;
+};
+
+inline PackedModel packedModel(int n, Real phi, unsigned seed) {
+  PackingSettings ps;
+  ps.particles = n;
+  ps.areaFraction = phi;
+  ps.seed = seed;
+  const Packing p = makeRandomPacking(ps);
+  Scene scene;
+  scene.lx = p.lx;
+  scene.ly = p.ly;
+  scene.radius = p.radius;
+  scene.lubrication = LubricationParameters{};
+  scene.contact = NormalContactParameters{2000};
+  scene.friction = TangentialSpringParameters{1000, std::numeric_limits<Real>::infinity(), 1e-3, 2e-4};
+  PackedModel m;
+  m.model = std::make_unique<StressControlledModel>(scene);
+  m.positions = p.position;
+  m.y = m.model->makeState(p.position, std::vector<Real>(n, 0.0), 0.0);
+  m.model->setImposedStress(1);
+  m.model->evaluate(m.y.data());
+  return m;
+}
+
+}  // namespace shearjam::testing

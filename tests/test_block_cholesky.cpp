@@ -10,8 +10,7 @@
 #include <random>
 #include <set>
 
-#include "shearjam/dynamics/StressControlledModel.hpp"
-#include "shearjam/geometry/RandomPacking.hpp"
+#include "TestScenes.hpp"
 #include "shearjam/linalg/BlockCholesky.hpp"
 
 namespace shearjam {
@@ -121,7 +120,7 @@ TEST(BlockCholeskyTest, RandomPatternsOfSeveralSizes) {
   for (int nb : {2, 5, 17, 60, 200})
     for (int perNode : {1, 3, 6})
       for (Ordering o : kOrderings) {
-        SCOPED_TRACE(testing::Message() << "nb " << nb << " perNode " << perNode << " ordering "
+        SCOPED_TRACE(::testing::Message() << "nb " << nb << " perNode " << perNode << " ordering "
                                         << static_cast<int>(o));
         expectSolvesLikeDense(randomSpd(nb, randomPattern(nb, perNode, rng), rng), o);
       }
@@ -131,7 +130,7 @@ TEST(BlockCholeskyTest, LatticePatterns) {
   std::mt19937 rng(12);
   for (auto [w, h] : {std::pair{1, 1}, {1, 30}, {7, 7}, {25, 20}})
     for (Ordering o : kOrderings) {
-      SCOPED_TRACE(testing::Message() << w << "x" << h << " ordering " << static_cast<int>(o));
+      SCOPED_TRACE(::testing::Message() << w << "x" << h << " ordering " << static_cast<int>(o));
       expectSolvesLikeDense(randomSpd(w * h, latticePattern(w, h), rng), o);
     }
 }
@@ -238,25 +237,10 @@ TEST(BlockCholeskyTest, RejectsMisalignedPattern) {
 // The resistance matrix of a random packing at phi = 0.8 with lubrication: what the class is for.
 TEST(BlockCholeskyTest, ResistanceMatrixOfRandomPacking) {
   for (int n : {60, 400}) {
-    PackingSettings ps;
-    ps.particles = n;
-    ps.areaFraction = 0.8;
-    ps.seed = 3;
-    const Packing p = makeRandomPacking(ps);
-    Scene scene;
-    scene.lx = p.lx;
-    scene.ly = p.ly;
-    scene.radius = p.radius;
-    scene.lubrication = LubricationParameters{};
-    scene.contact = NormalContactParameters{2000};
-    scene.friction = TangentialSpringParameters{1000, std::numeric_limits<Real>::infinity(), 1e-3, 2e-4};
-    StressControlledModel model(scene);
-    const std::vector<Real> y = model.makeState(p.position, std::vector<Real>(n, 0.0), 0.0);
-    model.setImposedStress(1);
-    model.evaluate(y.data());
-    const Sparse& R = model.resistance().matrix();
+    const testing::PackedModel m = testing::packedModel(n, 0.8, 3);
+    const Sparse& R = m.model->resistance().matrix();
     for (Ordering o : kOrderings) {
-      SCOPED_TRACE(testing::Message() << "n " << n << " ordering " << static_cast<int>(o));
+      SCOPED_TRACE(::testing::Message() << "n " << n << " ordering " << static_cast<int>(o));
       expectSolvesLikeDense(R, o);  // measured: relative errors up to 3e-14
     }
   }
