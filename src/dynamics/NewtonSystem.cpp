@@ -20,7 +20,10 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
   relaxationRate_ = friction ? 1 / friction->parameters().relaxationTime : 0;
 
   R_ = model.resistance().matrix();
-  if (patternVersion != builtPatternVersion_) klu_.setOrdering(eliminationOrder(model.resistance().ordering()));
+  // R's order knows the pair graph only when lubrication puts the pairs into R; without it R is
+  // block diagonal, and KLU orders the contact pattern itself.
+  if (patternVersion != builtPatternVersion_)
+    klu_.setOrdering(model.lubrication() ? eliminationOrder(model.resistance().ordering()) : std::vector<long>{});
   // c = R_FE:E_hat + R u_hat with u_hat = (y_i, 0, -1/2) per particle.
   Eigen::VectorXd uhat = Eigen::VectorXd::Zero(3 * particles_);
   for (Index i = 0; i < particles_; ++i) {
