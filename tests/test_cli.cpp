@@ -453,6 +453,12 @@ TEST_F(Cli, KilledRunResumesToTheSameSummary) {
   }
   // The first stage ended before the cut: it is carried over exactly.
   EXPECT_EQ(a[0], b[0]);
+  // The solver counters are the whole run's: the 1800 steps before the kill are in them.
+  const auto steps = [&](const char* dir) {
+    return io::parseJson(readFile(path(dir) / "summary.json")).at("solver").at("steps").asNumber();
+  };
+  EXPECT_GT(steps("cut"), 1800);
+  EXPECT_NEAR(steps("cut"), steps("whole"), 0.2 * steps("whole"));
 }
 
 

@@ -45,6 +45,7 @@ io::JsonValue checkpointJson(const ShearProtocol& protocol, const StressControll
   io::JsonValue stages = io::JsonValue::array();
   for (const StageResult& r : protocol.finishedStages()) stages.append(stageResultJson(r));
   c.set("finished_stages", stages);
+  c.set("solver", countersJson(protocol.counters(), protocol.factorizations()));
   return c;
 }
 
@@ -70,6 +71,10 @@ Checkpoint readCheckpoint(const std::filesystem::path& file) {
                          springs[s][3].asNumber() != 0 ? SpringMode::Slide : SpringMode::Stick});
   const io::JsonValue& stages = c.at("finished_stages");
   for (std::size_t s = 0; s < stages.size(); ++s) k.finished.push_back(stageResultFromJson(stages[s]));
+  if (const io::JsonValue* solver = c.find("solver")) {  // absent in checkpoints of older versions
+    k.position.priorCounters = countersFromJson(*solver);
+    k.position.priorFactorizations = static_cast<long>(solver->at("factorizations").asNumber());
+  }
   return k;
 }
 

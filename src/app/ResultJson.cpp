@@ -55,6 +55,21 @@ StageResult stageResultFromJson(const io::JsonValue& s) {
   return r;
 }
 
+integrate::SolverCounters countersFromJson(const io::JsonValue& s) {
+  auto count = [&](const char* key) { return static_cast<long>(s.at(key).asNumber()); };
+  integrate::SolverCounters c;
+  c.steps = count("steps");
+  c.rhs_evals = count("rhs_evals");
+  c.linear_setups = count("linear_setups");
+  c.nonlinear_iterations = count("nonlinear_iterations");
+  c.nonlinear_failures = count("nonlinear_failures");
+  c.error_test_failures = count("error_test_failures");
+  c.root_evals = count("root_evals");
+  c.restarts = count("restarts");
+  c.jacobian_evals = count("jacobian_evals");
+  return c;
+}
+
 io::JsonValue countersJson(const integrate::SolverCounters& c, long factorizations) {
   io::JsonValue s = io::JsonValue::object();
   s.set("steps", c.steps);

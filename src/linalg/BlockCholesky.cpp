@@ -255,8 +255,13 @@ void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
     // and CHOLMOD's nested dissection and keep the one with the fewest operations.
     double best = std::numeric_limits<double>::infinity();
     for (Ordering candidate : {Ordering::Amd, Ordering::Metis, Ordering::NestedDissection}) {
-      std::vector<int> p = candidate == Ordering::Amd ? amdOrdering(g)
-                                                      : metisOrdering(g, candidate == Ordering::NestedDissection);
+      std::vector<int> p;
+      try {
+        p = candidate == Ordering::Amd ? amdOrdering(g) : metisOrdering(g, candidate == Ordering::NestedDissection);
+      } catch (const std::runtime_error&) {
+        if (candidate == Ordering::Amd) throw;
+        continue;  // a CHOLMOD built without METIS: AMD alone then
+      }
       std::vector<int> par, cnt;
       blockColumnCounts(g, p, par, cnt);
       const double cost = orderingCost(cnt);

@@ -14,9 +14,16 @@ ShearProtocol::ShearProtocol(StressControlledModel& model, integrate::Integrator
 Sample ShearProtocol::sampleAt(const Real* y, Real t) {
   const Evaluation& e = model_.evaluate(y);
   Sample s = makeSample(model_, e, t, position_.stage, e.strain - position_.stageStartStrain);
-  if (integrator_) s.counters = integrator_->counters();
+  s.counters = counters();
+  s.factorizations = factorizations();
   return s;
 }
+
+integrate::SolverCounters ShearProtocol::counters() const {
+  return integrator_ ? position_.priorCounters + integrator_->counters() : position_.priorCounters;
+}
+
+long ShearProtocol::factorizations() const { return position_.priorFactorizations + model_.factorizations(); }
 
 ProtocolResult ShearProtocol::run(std::vector<Real> y0) {
   ProtocolPosition start;
@@ -29,6 +36,15 @@ ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<S
   position_ = from;
   integrate::CvodeIntegrator integrator(model_, settings_);
   integrator_ = &integrator;
+  // However this ends (a numerical failure throws), the integrator's work goes into the position
+  // and the pointer to it does not outlive it: a checkpoint after a failure reads both.
+  struct Detach {
+    ShearProtocol& p;
+    ~Detach() {
+      p.position_.priorCounters = p.counters();
+      p.integrator_ = nullptr;
+    }
+  } detach{*this};
   ProtocolResult result;
   finished_ = std::move(done);
   bool fresh = true;
@@ -40,12 +56,11 @@ ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<S
     position_.Zmin = 1e300;
   }
   result.stages = finished_;
-  result.counters = integrator.counters();
-  result.factorizations = model_.factorizations();
+  result.counters = counters();
+  result.factorizations = factorizations();
   result.pairListBuilds = model_.pairListBuilds();
   result.finalState = position_.state;
   result.finalTime = position_.time;
-  integrator_ = nullptr;
   return result;
 }
 
@@ -79,7 +94,7 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
   const Real tStop = position_.stageStartTime + plan_.maxStageTime;
   bool ended = false;
   while (!ended) {
-    if (integrator.counters().steps >= plan_.maxSteps)
+    if (counters().steps >= plan_.maxSteps)
       throw NumericalError("the step budget of " + std::to_string(plan_.maxSteps) +
                            " integrator steps (integrator.max_steps) is used up at t = " +
                            std::to_string(position_.time));

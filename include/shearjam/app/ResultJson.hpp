@@ -9,5 +9,7 @@ namespace shearjam::app {
 io::JsonValue stageResultJson(const StageResult& r);
 StageResult stageResultFromJson(const io::JsonValue& s);
 io::JsonValue countersJson(const integrate::SolverCounters& c, long factorizations);
+// The counters written by countersJson (its "factorizations" is read by the caller).
+integrate::SolverCounters countersFromJson(const io::JsonValue& s);
 
 }  // namespace shearjam::app

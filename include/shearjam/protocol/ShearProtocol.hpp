@@ -58,6 +58,10 @@ struct ProtocolPosition {
   Real stageStartTime = 0;
   Real Zmin = 1e300;
   std::vector<Real> state;
+  // Work done before this position was reached by earlier runs (a resumed run's first part), so
+  // that the counters of a resumed run are those of the whole run.
+  integrate::SolverCounters priorCounters;
+  long priorFactorizations = 0;
 };
 
 class ShearProtocol {
@@ -74,6 +78,9 @@ class ShearProtocol {
   const ProtocolPosition& position() const { return position_; }
   // The stages finished so far (for checkpoints).
   const std::vector<StageResult>& finishedStages() const { return finished_; }
+  // Work so far, including the earlier runs of a resumed one.
+  integrate::SolverCounters counters() const;
+  long factorizations() const;
 
  private:
   StageResult runStage(integrate::CvodeIntegrator& integrator, bool fresh);
