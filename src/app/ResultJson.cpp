@@ -55,33 +55,40 @@ StageResult stageResultFromJson(const io::JsonValue& s) {
   return r;
 }
 
+namespace {
+
+// The counters as they are named in summary.json and checkpoints, in their output order; the
+// writer puts the model's "factorizations" after linear_setups.
+struct CounterField {
+  const char* key;
+  long integrate::SolverCounters::*member;
+};
+constexpr CounterField kCounterFields[] = {
+    {"steps", &integrate::SolverCounters::steps},
+    {"rhs_evals", &integrate::SolverCounters::rhs_evals},
+    {"linear_setups", &integrate::SolverCounters::linear_setups},
+    {"nonlinear_iterations", &integrate::SolverCounters::nonlinear_iterations},
+    {"nonlinear_failures", &integrate::SolverCounters::nonlinear_failures},
+    {"error_test_failures", &integrate::SolverCounters::error_test_failures},
+    {"root_evals", &integrate::SolverCounters::root_evals},
+    {"restarts", &integrate::SolverCounters::restarts},
+    {"jacobian_evals", &integrate::SolverCounters::jacobian_evals},
+};
+
+}  // namespace
+
 integrate::SolverCounters countersFromJson(const io::JsonValue& s) {
-  auto count = [&](const char* key) { return static_cast<long>(s.at(key).asNumber()); };
   integrate::SolverCounters c;
-  c.steps = count("steps");
-  c.rhs_evals = count("rhs_evals");
-  c.linear_setups = count("linear_setups");
-  c.nonlinear_iterations = count("nonlinear_iterations");
-  c.nonlinear_failures = count("nonlinear_failures");
-  c.error_test_failures = count("error_test_failures");
-  c.root_evals = count("root_evals");
-  c.restarts = count("restarts");
-  c.jacobian_evals = count("jacobian_evals");
+  for (const CounterField& f : kCounterFields) c.*f.member = static_cast<long>(s.at(f.key).asNumber());
   return c;
 }
 
 io::JsonValue countersJson(const integrate::SolverCounters& c, long factorizations) {
   io::JsonValue s = io::JsonValue::object();
-  s.set("steps", c.steps);
-  s.set("rhs_evals", c.rhs_evals);
-  s.set("linear_setups", c.linear_setups);
-  s.set("factorizations", factorizations);
-  s.set("nonlinear_iterations", c.nonlinear_iterations);
-  s.set("nonlinear_failures", c.nonlinear_failures);
-  s.set("error_test_failures", c.error_test_failures);
-  s.set("root_evals", c.root_evals);
-  s.set("restarts", c.restarts);
-  s.set("jacobian_evals", c.jacobian_evals);
+  for (const CounterField& f : kCounterFields) {
+    s.set(f.key, c.*f.member);
+    if (f.member == &integrate::SolverCounters::linear_setups) s.set("factorizations", factorizations);
+  }
   return s;
 }
 
