@@ -346,18 +346,18 @@ TEST_P(ModelJacobians, NewtonMatrixBlocks) {
     EXPECT_LT((M.row(sc) - lastRow).norm() / (gamma * dg.norm()), kFdTolerance) << what;
   } else {
     // With lubrication the Newton matrix keeps R, R_FE and sigma_P frozen (NewtonSystem.hpp). Then
-    // gdot = (sigma_t - sigma_I) / sigma_P with sigma_I = (W_xy - F_c . V_h) / A (V_c . R_FE:E =
-    // F_c . R^-1 R_FE:E), so d gdot / dy = -(dW_xy / dy - V_h^T dF_c / dy) / (A sigma_P), with
+    // gdot = (sigma_t - sigma_I) / sigma_P with sigma_I = (6 pi / A)(W_xy - F_c . V_h) (V_c . R_FE:E =
+    // F_c . R^-1 R_FE:E), so d gdot / dy = -(6 pi / A)(dW_xy / dy - V_h^T dF_c / dy) / sigma_P, with
     // dW_xy and dF_c from finite differences and V_h, sigma_P frozen at the base state.
-    const Real area = model.box().area();
+    const Real toStress = 6 * M_PI / model.box().area();
     const Eigen::MatrixXd dW = fdJacobian(
         f.y,
         [&](const std::vector<Real>& y) {
-          return Eigen::VectorXd::Constant(1, model.evaluate(y.data()).contactStressXY * area);
+          return Eigen::VectorXd::Constant(1, model.evaluate(y.data()).contactStressXY / toStress);
         },
         sc);
     const Eigen::RowVectorXd dgFrozen =
-        -(dW.row(0) - e.velocityUnitRate.transpose() * Kfd) / (area * e.unitRateStressXY);
+        -toStress * (dW.row(0) - e.velocityUnitRate.transpose() * Kfd) / e.unitRateStressXY;
     Eigen::RowVectorXd lastRow = -gamma * dgFrozen;
     lastRow(sc) += 1;
     EXPECT_LT((M.row(sc) - lastRow).norm() / (gamma * dgFrozen.norm()), kFdTolerance) << what;

@@ -137,8 +137,8 @@ TEST_F(SixParticles, StressesMatch) {
   SymTensor2 sum;
   for (const auto& S : s.perParticle) sum += S;
   const SymTensor2 particles = s.total - s.solvent;
-  expectClose(sum.xy / model->box().area(), particles.xy, 1, "sum of per-particle xy");
-  expectClose(sum.xx / model->box().area(), particles.xx, 1, "sum of per-particle xx");
+  expectClose(sum.xy, particles.xy, 1, "sum of per-particle xy");
+  expectClose(sum.xx, particles.xx, 1, "sum of per-particle xx");
 }
 
 TEST_F(SixParticles, SpringRatesMatch) {

@@ -76,10 +76,9 @@ TEST_P(DenseStress, RecomputedShearStressEqualsImposed) {
     SymTensor2 sum;
     for (const SymTensor2& S : s.perParticle) sum += S;
     const SymTensor2 particles = s.total - s.solvent;
-    const Real area = d.model->box().area();
-    EXPECT_NEAR(sum.xy / area, particles.xy, 1e-12 * scale);
-    EXPECT_NEAR(sum.xx / area, particles.xx, 1e-12 * std::max(scale, std::abs(particles.xx)));
-    EXPECT_NEAR(sum.yy / area, particles.yy, 1e-12 * std::max(scale, std::abs(particles.yy)));
+    EXPECT_NEAR(sum.xy, particles.xy, 1e-12 * scale);
+    EXPECT_NEAR(sum.xx, particles.xx, 1e-12 * std::max(scale, std::abs(particles.xx)));
+    EXPECT_NEAR(sum.yy, particles.yy, 1e-12 * std::max(scale, std::abs(particles.yy)));
   }
 }
 
@@ -214,8 +213,9 @@ TEST_P(ContactStressSigns, CompressedContactStress) {
   const TwoDiscs t = twoDiscs(c, d);
   const StressBreakdown& s = t.stress;
   const Vec2 n{std::cos(c.angle), std::sin(c.angle)};
-  // W = sym(r n, -k_n d n) = -k_n d r n n: a repulsive contact is compressive.
-  const Real w = kn * d * r / area;
+  // W = sym(r n, -k_n d n) = -k_n d r n n (in F0 a): a repulsive contact is compressive. In sigma0
+  // = F0 / (6 pi a^2) the stress of one contact in the area A is 6 pi W / A (model.md §2, §5).
+  const Real w = 6 * M_PI * kn * d * r / area;
   EXPECT_NEAR(s.contact.xx, -w * n.x * n.x, 1e-12 * w);
   EXPECT_NEAR(s.contact.yy, -w * n.y * n.y, 1e-12 * w);
   EXPECT_NEAR(s.contact.xy, -w * n.x * n.y, 1e-12 * w);
@@ -237,8 +237,8 @@ TEST_P(ContactStressSigns, CompressedContactStress) {
   }
   EXPECT_NEAR(t.e.contactStressXY, s.contact.xy, 1e-12 * w);
   // Split between the particles as a_i / (a_i + a_j) and a_j / (a_i + a_j) (no lubrication here).
-  EXPECT_NEAR(s.perParticle[0].xy, c.ai / (c.ai + c.aj) * area * s.contact.xy, 1e-12 * w * area);
-  EXPECT_NEAR(s.perParticle[1].xy, c.aj / (c.ai + c.aj) * area * s.contact.xy, 1e-12 * w * area);
+  EXPECT_NEAR(s.perParticle[0].xy, c.ai / (c.ai + c.aj) * s.contact.xy, 1e-12 * w);
+  EXPECT_NEAR(s.perParticle[1].xy, c.aj / (c.ai + c.aj) * s.contact.xy, 1e-12 * w);
   // Non-contacting: nothing.
   const StressBreakdown apart = twoDiscs(c, -0.01).stress;
   EXPECT_EQ(apart.contact.xx, 0.0);
@@ -258,8 +258,8 @@ TEST(FrictionalContactStress, ShearLoadedSpringBearsPositiveShearStress) {
     EXPECT_LT(with.model->friction()->slidingVelocity(with.e.pairs[0]).apply(rates, 0), 0)
         << "the spring grows negative";
     const Real r = c.ai + c.aj - d;
-    // k_t |s| r / 2 over the area, ~2.5e-4: round-off 1e-15.
-    EXPECT_NEAR(with.stress.contact.xy - without.stress.contact.xy, r * 50 * std::abs(s) / 2 / 400, 1e-14);
+    // 6 pi k_t |s| r / 2 over the area, ~5e-3: round-off 1e-15.
+    EXPECT_NEAR(with.stress.contact.xy - without.stress.contact.xy, 6 * M_PI * r * 50 * std::abs(s) / 2 / 400, 1e-14);
     EXPECT_GT(with.stress.contact.xy, 0);
   }
 }

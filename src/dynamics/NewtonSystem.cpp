@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/dynamics/StressScale.hpp"
 
 namespace shearjam {
 
@@ -37,7 +38,8 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
   contacts_.clear();
   springRows_.assign(springs_, SpringRow{});
   const auto& slotOf = model.springSlots().slotOf();
-  const Real area = model.box().area();
+  // d gdot / dy = -(d sigma_I / dy) / sigma_P, sigma_I = (6 pi / A)(W_xy - V_c . R_FE:E_hat).
+  const Real rateByStresslet = -stressletToStress(model.box().area()) / e.unitRateStressXY;
   const Eigen::VectorXd& Vh = e.velocityUnitRate;
   if (contact) {
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
@@ -63,7 +65,7 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
           const PairVector fs = friction->force(g, s);
           F += Vec2{fs(0), fs(1)};
         }
-        // d gdot / dy = -(1 / (A sigma_P)) (dW_xy/dy - K^T V_h), W_xy = (r_x F_y + r_y F_x) / 2.
+        // d gdot / dy = -(6 pi / (A sigma_P)) (dW_xy/dy - K^T V_h), W_xy = (r_x F_y + r_y F_x) / 2.
         const Eigen::Matrix2d& J = b.forceJacobian;
         Eigen::RowVector2d dW(0.5 * F.y, 0.5 * F.x);
         dW += 0.5 * (g.r.x * J.row(1) + g.r.y * J.row(0));
@@ -71,7 +73,7 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
             (Eigen::Vector2d(Vh(3 * g.i), Vh(3 * g.i + 1)) - Eigen::Vector2d(Vh(3 * g.j), Vh(3 * g.j + 1)))
                 .transpose() * J +
             (Vh(3 * g.i + 2) * g.ai + Vh(3 * g.j + 2) * g.aj) * b.torqueJacobian;
-        const Eigen::RowVector2d dr = -(dW - dVF) / (area * e.unitRateStressXY);
+        const Eigen::RowVector2d dr = rateByStresslet * (dW - dVF);
         gradient_(L.x(g.j)) += dr(0);
         gradient_(L.y(g.j)) += dr(1);
         gradient_(L.x(g.i)) -= dr(0);
@@ -82,7 +84,7 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
           const Real dWds = 0.5 * (g.r.x * dFds(1) + g.r.y * dFds(0));
           PairVector vh;
           vh << Vh.segment<3>(3 * g.i), Vh.segment<3>(3 * g.j);
-          gradient_(L.spring(b.slot)) += -(dWds - vh.dot(dFds)) / (area * e.unitRateStressXY);
+          gradient_(L.spring(b.slot)) += rateByStresslet * (dWds - vh.dot(dFds));
         }
         // d F / d gamma through the image shift: dr/dgamma = -m L_y x_hat.
         const Eigen::Vector2d dFi = -g.image * boxHeight_ * J.col(0);

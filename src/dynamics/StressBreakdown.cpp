@@ -1,6 +1,7 @@
 #include "shearjam/dynamics/StressBreakdown.hpp"
 
 #include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/dynamics/StressScale.hpp"
 
 namespace shearjam {
 namespace {
@@ -50,7 +51,8 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
       out.perParticle[g.j] += Sc.onJ + gdot * (Sh.onJ + Se.onJ);
     }
   }
-  const Real inv = 1 / area;
+  const Real inv = stressletToStress(area);
+  for (SymTensor2& S : out.perParticle) S *= inv;
   out.contact = inv * contactSum;
   out.lubrication = inv * (stressletContact + gdot * stressletUnit);
   out.solvent = (2 * gdot) * unitShearRate();

@@ -7,6 +7,7 @@
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/dynamics/NewtonSystem.hpp"
+#include "shearjam/dynamics/StressScale.hpp"
 
 namespace shearjam {
 
@@ -207,11 +208,11 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
 
   // Stress control (model.md §5). The velocity stresslet's xy part follows from the symmetry
   // E_hat : S_velocity(V) = -V . (R_FE : E_hat), so sigma_I and sigma_P need two dot products.
-  const Real area = box_.area();
+  const Real toStress = stressletToStress(box_.area());
   e.imposedStress = imposedStress_;
-  e.contactStressXY = contactW / area;
-  e.rateIndependentStressXY = (contactW - e.velocityContact.dot(e.strainForcing)) / area;
-  e.unitRateStressXY = 1 + (strainStressletXY - e.velocityUnitRate.dot(e.strainForcing)) / area;
+  e.contactStressXY = toStress * contactW;
+  e.rateIndependentStressXY = toStress * (contactW - e.velocityContact.dot(e.strainForcing));
+  e.unitRateStressXY = 1 + toStress * (strainStressletXY - e.velocityUnitRate.dot(e.strainForcing));
   e.shearRate = (imposedStress_ - e.rateIndependentStressXY) / e.unitRateStressXY;
   e.velocity = e.velocityContact + e.shearRate * e.velocityUnitRate;
 

@@ -22,7 +22,7 @@ struct Evaluation {
   Eigen::VectorXd rates;            // dy/dt
 
   Real imposedStress = 0;
-  Real contactStressXY = 0;          // (1/A) sum of W_xy over contacts
+  Real contactStressXY = 0;          // (6 pi / A) sum of W_xy over contacts, in sigma0
   Real rateIndependentStressXY = 0;  // sigma_I
   Real unitRateStressXY = 0;         // sigma_P (>= 1: includes the solvent)
   Real shearRate = 0;                // gdot

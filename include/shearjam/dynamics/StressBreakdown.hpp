@@ -12,13 +12,16 @@ namespace shearjam {
 class StressControlledModel;
 
 struct StressBreakdown {
-  SymTensor2 contact;      // (1/A) sum of W over contacts
-  SymTensor2 lubrication;  // (1/A) sum of stresslets (velocities and strain)
+  // Every tensor in sigma0: the particle parts carry stressletToStress(A) = 6 pi / A (StressScale.hpp).
+  SymTensor2 contact;      // (6 pi / A) sum of W over contacts
+  SymTensor2 lubrication;  // (6 pi / A) sum of stresslets (velocities and strain)
   SymTensor2 solvent;      // 2 gdot E_hat
   SymTensor2 rateIndependent;  // sigma_I: contacts and the stresslets of V_c
   SymTensor2 unitRate;         // sigma_P: stresslets of V_h, R_SE:E_hat and the solvent at gdot = 1
   SymTensor2 total;
-  std::vector<SymTensor2> perParticle;  // S_i (not divided by the area), contacts split by radius
+  // sigma^(i) = (6 pi / A) S_i, contacts split by radius: they add up to total - solvent, and
+  // P^(i) = -tr sigma^(i) / 2 is the particle's share of the bulk pressure (model.md §5).
+  std::vector<SymTensor2> perParticle;
 
   // P = -(sigma_xx + sigma_yy) / 2 (2D trace, model.md §5).
   Real pressure() const { return -0.5 * total.trace(); }
