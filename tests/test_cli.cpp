@@ -426,14 +426,14 @@ TEST_F(Cli, ShippedCaseFilesRun) {
 }
 
 
-// A run killed mid-way (here: exiting like a killed process after 1800 steps, in the reversal
+// A run killed mid-way (here: exiting like a killed process after 700 steps, in the reversal
 // stage) and resumed from its checkpoint ends with the same summary as an uninterrupted run, up to
 // the integrator restart at the checkpoint (CVODE's history is not part of the checkpoint).
 TEST_F(Cli, KilledRunResumesToTheSameSummary) {
   // A tight tolerance, so that the restart at the checkpoint perturbs the trajectory little.
   const std::string common = "run --quiet --set system.particles=64 --set system.area_fraction=0.82 --set integrator.rtol=1e-6";
   ASSERT_EQ(shearjam(common + " --out whole").status, 0);
-  const Outcome killed = shearjam(common + " --set output.checkpoint_seconds=1e-9 --abort-after-steps 1800 --out cut");
+  const Outcome killed = shearjam(common + " --set output.checkpoint_seconds=1e-9 --abort-after-steps 700 --out cut");
   ASSERT_EQ(killed.status, 137) << killed.err;
   ASSERT_FALSE(fs::exists(path("cut") / "summary.json"));
   ASSERT_TRUE(fs::exists(path("cut") / "checkpoint.json"));

@@ -3,10 +3,7 @@
 // cases (near isotropic jamming, stiff contacts, small regularisation, sliding friction).
 #include <gtest/gtest.h>
 
-#include "shearjam/app/CaseSchema.hpp"
-#include "shearjam/app/RunSetup.hpp"
-#include "shearjam/io/CaseParser.hpp"
-#include "shearjam/protocol/ShearProtocol.hpp"
+#include "UserCaseRun.hpp"
 
 namespace shearjam {
 namespace {
@@ -37,17 +34,11 @@ class CoulombWatch : public ProtocolObserver {
 };
 
 RunOutcome runCase(std::vector<std::string> overrides) {
-  overrides.insert(overrides.begin(), "system.particles=64");
-  const io::Case c = io::parseCaseText(app::kDefaultCase, "test case", app::caseSchema(), overrides);
-  app::RunSetup setup = app::setupFromCase(c);
-  setup.initial = app::makeInitialConfiguration(c, setup.scene);
-  StressControlledModel model(setup.scene);
-  ShearProtocol protocol(model, setup.integrator, setup.plan);
-  CoulombWatch watch(model);
-  protocol.addObserver(watch);
+  testing::UserCaseRun user(std::move(overrides));
+  CoulombWatch watch(*user.model);
   RunOutcome run;
-  run.result = protocol.run(model.makeState(setup.initial.position, setup.initial.angle, setup.initial.strain));
-  run.slipSwitches = model.slipSwitches();
+  run.result = user.run({&watch});
+  run.slipSwitches = user.model->slipSwitches();
   run.worstCoulombExcess = watch.worst;
   return run;
 }
@@ -120,7 +111,7 @@ TEST(EndToEndHardCases, SlidingFriction) {
   EXPECT_GT(r.slipSwitches, 0);  // contacts did slide
   EXPECT_GT(r.result.counters.restarts, 0);
   // Springs stay on or inside the cone, up to the integration drift of sliding springs (their
-  // tolerance is 1e-3 mu F / k_t; seen: 0.04 at normal forces up to 28, F_n = k_n d).
+  // absolute tolerance is rtol scale_spring; seen: 0.04 at normal forces up to 28, F_n = k_n d).
   EXPECT_LT(r.worstCoulombExcess, 0.2);
 }
 

@@ -165,8 +165,9 @@ TEST(ContactOnsetSpring, CollisionKeepsCoulombBound) {
   EXPECT_GT(model.slipSwitches(), 0);
   ASSERT_GT(bound.contactSamples, 10);
   EXPECT_GT(bound.maxNormalForce, 1e-3);
-  // Within the spring tolerance (1e-3 mu F / k_t, times k_t) of the cone.
-  EXPECT_LT(bound.worstExcess, 1e-3 * mu) << "a sticking spring outside the Coulomb cone";
+  // Within ten spring tolerances of the cone: k_t rtol scale_spring = 5e-5 at this test's rtol (1e-6)
+  // and scale (1 a); sliding springs drift off the cone by their integration error.
+  EXPECT_LT(bound.worstExcess, 1e-3 * mu) << "a sticking spring outside the Coulomb cone; largest normal force " << bound.maxNormalForce;
 }
 
 }  // namespace

@@ -130,7 +130,7 @@ int runCommand(const std::vector<std::string>& args) {
   PreparedRun p = cl.resume ? prepareResume(dir) : prepareFresh(cl, dir);
   RunSetup& setup = p.setup;
   StressControlledModel& model = *p.model;
-  if (setup.positionTolerance > 0) model.tolerances().position = model.tolerances().angle = setup.positionTolerance;
+  model.toleranceScales() = setup.tolerances;
 
   io::JsonValue run = io::JsonValue::object();
   run.set("case", p.theCase->toIni());

@@ -31,7 +31,9 @@ RunSetup setupFromCase(const io::Case& c) {
   s.integrator.maxNonlinearIterations = static_cast<int>(c.integer("integrator", "max_nonlinear_iterations"));
   s.integrator.deltaGammaMaxSetup = c.real("integrator", "delta_gamma_setup");
   s.integrator.setupFrequency = c.integer("integrator", "setup_frequency");
-  s.positionTolerance = c.real("integrator", "atol_position");
+  s.tolerances.position = c.real("integrator", "scale_position");
+  s.tolerances.spring = c.real("integrator", "scale_spring");
+  s.tolerances.imageShift = c.real("integrator", "scale_image_shift");
   s.plan.maxSteps = static_cast<long>(c.integer("integrator", "max_steps"));
 
   s.plan.stresses = c.reals("protocol", "stage");

@@ -30,15 +30,6 @@ StressControlledModel::StressControlledModel(Scene scene)
   const Real range = lubrication_ ? lubrication_->parameters().cutoff : 0;
   pairList_ = std::make_unique<NeighbourList>(box_, scene_.radius, range, scene_.skin);
   layout_.particles = static_cast<Index>(scene_.radius.size());
-  if (contact_) {
-    // Position tolerance ~1e-3 of a typical overlap F/k_n with F ~ the imposed stress times a.
-    tolerances_.position = 1e-3 / contact_->stiffness();
-    tolerances_.angle = tolerances_.position;
-  }
-  if (friction_) {
-    const Real mu = friction_->parameters().friction;
-    tolerances_.spring = 1e-3 * std::min<Real>(mu, 1) / friction_->parameters().stiffness;
-  }
 }
 
 StressControlledModel::~StressControlledModel() = default;
@@ -273,18 +264,11 @@ bool StressControlledModel::newtonSetup(Real, const Real* y, Real gamma, bool ja
 
 void StressControlledModel::newtonSolve(Real* b) { newton_->solve(b); }
 
-void StressControlledModel::errorWeights(const Real* y, Real rtol, Real* w) const {
-  // Positions and angles are measured in units of the radius, not of the box coordinate, so the
-  // relative part scales with a = 1 (numerics.md "Tolerances").
-  for (Index i = 0; i < layout_.particles; ++i) {
-    w[layout_.x(i)] = w[layout_.y(i)] = 1 / (rtol + tolerances_.position);
-    w[layout_.angle(i)] = 1 / (rtol + tolerances_.angle);
-  }
-  for (Index s = 0; s < layout_.springCapacity; ++s) {
-    const Real v = y[layout_.spring(s)];
-    w[layout_.spring(s)] = 1 / (rtol * std::abs(v) + tolerances_.spring);
-  }
-  w[layout_.strain()] = 1 / (rtol * std::max<Real>(1, std::abs(y[layout_.strain()])) + tolerances_.strain);
+void StressControlledModel::errorWeights(const Real*, Real rtol, Real* w) const {
+  std::vector<bool> owned(layout_.springCapacity);
+  for (Index s = 0; s < layout_.springCapacity; ++s) owned[s] = slots_.owner(s).i >= 0;
+  fillErrorWeights(layout_, scales_, scene_.radius, owned, box_.ly(), rtol, w);
+  springTolerance_ = rtol * scales_.spring;
 }
 
 Index StressControlledModel::numRoots() const {
@@ -360,7 +344,7 @@ bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std:
         // The sliding rule takes its direction from the sign of s.
         s = (vt >= 0 ? 1 : -1) * std::numeric_limits<Real>::min();
         changed = true;
-      } else if (std::abs(s) > tolerances_.spring || g.gap == 0) {
+      } else if (std::abs(s) > springTolerance_ || g.gap == 0) {
         // A spring left from an earlier contact is dropped. And CVODE cannot go on from a root
         // function that is exactly zero (the gap's last bit): restart there.
         s = 0;
@@ -416,8 +400,5 @@ long StressControlledModel::factorizations() const {
   return resistance_.factorizations() + newton_->factorizations();
 }
 
-std::vector<ParameterDecl> toleranceParameters() {
-  return {realParameter("integrator", "atol_position", "a", "0", 0, 1, "absolute tolerance of positions; 0: 1e-3 / k_n")};
-}
 
 }  // namespace shearjam

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "shearjam/dynamics/Scene.hpp"
+#include "shearjam/dynamics/ToleranceScales.hpp"
 #include "shearjam/integrate/IntegratorSettings.hpp"
 #include "shearjam/io/Case.hpp"
 #include "shearjam/protocol/StagePlan.hpp"
@@ -26,7 +27,7 @@ struct RunSetup {
   Scene scene;
   InitialConfiguration initial;
   integrate::IntegratorSettings integrator;
-  Real positionTolerance = 0;  // 0: the model's default
+  ToleranceScales tolerances;
   StagePlan plan;
   OutputSettings output;
 };

@@ -13,6 +13,7 @@
 #include "shearjam/dynamics/Scene.hpp"
 #include "shearjam/dynamics/SpringSlots.hpp"
 #include "shearjam/dynamics/StateLayout.hpp"
+#include "shearjam/dynamics/ToleranceScales.hpp"
 #include "shearjam/integrate/OdeSystem.hpp"
 
 namespace shearjam {
@@ -34,14 +35,6 @@ struct RootIndex {
   static constexpr Index firstSpring = 2;  // then two per spring slot: slip onset, stick onset
 };
 
-// Absolute tolerances per state block, in physical units (numerics.md "Tolerances").
-struct ToleranceSettings {
-  Real position = 1e-5;  // a
-  Real angle = 1e-5;     // rad
-  Real spring = 1e-5;    // a
-  Real strain = 1e-8;
-};
-
 class StressControlledModel final : public integrate::OdeSystem {
  public:
   explicit StressControlledModel(Scene scene);
@@ -54,7 +47,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   void setImposedStress(Real sigma) { imposedStress_ = sigma; invalidate(); }
   Real imposedStress() const { return imposedStress_; }
   RootSettings& rootSettings() { return roots_; }
-  ToleranceSettings& tolerances() { return tolerances_; }
+  ToleranceScales& toleranceScales() { return scales_; }
 
   // The evaluation at y (memoised on the last y).
   const Evaluation& evaluate(const Real* y);
@@ -132,12 +125,12 @@ class StressControlledModel final : public integrate::OdeSystem {
 
   Real imposedStress_ = 0;
   RootSettings roots_;
-  ToleranceSettings tolerances_;
+  ToleranceScales scales_;
+  // rtol times the spring scale, from the integrator's last errorWeights call: a spring left over
+  // from an earlier contact that is larger than this is dropped at onset, with a restart.
+  mutable Real springTolerance_ = 0;
   Evaluation cache_;
   long slipSwitches_ = 0;
 };
-
-// The case-file keys this component owns (see docs/case-file.md).
-std::vector<ParameterDecl> toleranceParameters();
 
 }  // namespace shearjam

@@ -1,0 +1,34 @@
+#pragma once
+// Runs the built-in default case with `key=value` overrides through the same path a user's run
+// takes (schema defaults, case parsing, RunSetup), with optional observers. N = 64 unless overridden.
+#include <string>
+#include <vector>
+
+#include "shearjam/app/CaseSchema.hpp"
+#include "shearjam/app/RunSetup.hpp"
+#include "shearjam/io/CaseParser.hpp"
+#include "shearjam/protocol/ShearProtocol.hpp"
+
+namespace shearjam::testing {
+
+struct UserCaseRun {
+  app::RunSetup setup;
+  std::unique_ptr<StressControlledModel> model;
+
+  explicit UserCaseRun(std::vector<std::string> overrides) {
+    overrides.insert(overrides.begin(), "system.particles=64");
+    const io::Case c = io::parseCaseText(app::kDefaultCase, "test case", app::caseSchema(), overrides);
+    setup = app::setupFromCase(c);
+    setup.initial = app::makeInitialConfiguration(c, setup.scene);
+    model = std::make_unique<StressControlledModel>(setup.scene);
+    model->toleranceScales() = setup.tolerances;
+  }
+
+  ProtocolResult run(const std::vector<ProtocolObserver*>& observers = {}) {
+    ShearProtocol protocol(*model, setup.integrator, setup.plan);
+    for (ProtocolObserver* o : observers) protocol.addObserver(*o);
+    return protocol.run(model->makeState(setup.initial.position, setup.initial.angle, setup.initial.strain));
+  }
+};
+
+}  // namespace shearjam::testing
