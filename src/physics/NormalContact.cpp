@@ -19,8 +19,9 @@ Eigen::Matrix2d NormalContact::forceJacobian(const PairGeometry& g) const {
 }
 
 std::vector<ParameterDecl> normalContactParameters() {
-  return {realParameter("contact", "normal_stiffness", "F0/a", "2000", 0, 1e9,
-                        "k_n; 2000 keeps the largest overlap below 2% of a for phi <= 0.84 (docs/performance.md)",
+  return {realParameter("contact", "normal_stiffness", "F0/a", "150", 0, 1e9,
+                        "k_n; 150 is the smallest that kept the largest overlap during shear below 2% of a for "
+                        "phi 0.77-0.84 (docs/performance.md)",
                         true)};
 }
 

@@ -10,7 +10,7 @@
 namespace shearjam {
 
 struct NormalContactParameters {
-  Real stiffness = 100;  // k_n in F0/a
+  Real stiffness = 150;  // k_n in F0/a (the case schema's default)
 };
 
 class NormalContact {
