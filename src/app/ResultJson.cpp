@@ -36,6 +36,7 @@ io::JsonValue stageResultJson(const StageResult& r) {
   s.set("rattlers", r.rattlers);
   s.set("max_overlap", r.maxOverlap);
   s.set("steps", r.steps);
+  s.set("unconfirmed_jams", r.unconfirmedJams);
   return s;
 }
 
@@ -52,6 +53,7 @@ StageResult stageResultFromJson(const io::JsonValue& s) {
   r.rattlers = static_cast<int>(s.at("rattlers").asNumber());
   r.maxOverlap = s.at("max_overlap").asNumber();
   r.steps = static_cast<long>(s.at("steps").asNumber());
+  r.unconfirmedJams = static_cast<long>(s.at("unconfirmed_jams").asNumber());
   return r;
 }
 

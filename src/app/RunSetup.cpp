@@ -42,6 +42,7 @@ RunSetup setupFromCase(const io::Case& c) {
   s.plan.maxStageTime = c.real("protocol", "max_stage_time");
   s.plan.velocityThreshold = c.real("protocol", "velocity_threshold");
   s.plan.rateThreshold = c.real("protocol", "rate_threshold");
+  s.plan.jamConfirmationTime = c.real("protocol", "jam_confirmation_time");
   s.plan.sampleStrain = c.real("output", "sample_strain");
   s.plan.sampleSteps = static_cast<int>(c.integer("output", "sample_steps"));
   s.output.snapshotStrain = c.real("output", "snapshot_strain");

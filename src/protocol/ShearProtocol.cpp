@@ -5,6 +5,7 @@
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/integrate/CvodeIntegrator.hpp"
+#include "shearjam/protocol/JamConfirmation.hpp"
 
 namespace shearjam {
 
@@ -93,6 +94,7 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
   int stepsSinceSample = 0;
   const Real tStop = position_.stageStartTime + plan_.maxStageTime;
   bool ended = false;
+  JamConfirmation confirmation(plan_.jamConfirmationTime);
   while (!ended) {
     if (counters().steps >= plan_.maxSteps)
       throw NumericalError("the step budget of " + std::to_string(plan_.maxSteps) +
@@ -106,11 +108,11 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
     const Real stageStrain = e.strain - position_.stageStartStrain;
     for (auto* o : observers_) o->onStep(position_.stage, step.t, stageStrain, e.shearRate, r.steps);
 
+    bool candidate = false;
     if (step.status == integrate::CvodeIntegrator::StepStatus::Root) {
       const auto& found = step.rootsFound;
       if (found[RootIndex::jammed] != 0) {
-        r.end = StageEnd::Jammed;
-        ended = true;
+        candidate = true;
       } else if (found[RootIndex::strainLimit] != 0) {
         r.end = StageEnd::StrainLimit;
         ended = true;
@@ -125,10 +127,14 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
       r.end = StageEnd::TimeLimit;
       ended = true;
     }
-    // A stage that starts in (or slips into) a jammed state without a sign change of the root.
-    if (!ended && isJammed(model_.evaluate(position_.state.data()))) {
-      r.end = StageEnd::Jammed;
-      ended = true;
+    // A located jam, or a stage that starts in (or slips into) a jammed state without a sign change
+    // of the root, is confirmed over a window before the stage ends (JamConfirmation.hpp).
+    if (!ended) {
+      const bool jammedNow = isJammed(model_.evaluate(position_.state.data()));
+      if (confirmation.observe(step.t, jammedNow, candidate || jammedNow) == JamConfirmation::Verdict::Confirmed) {
+        r.end = StageEnd::Jammed;
+        ended = true;
+      }
     }
     if (!ended && model_.needsResize()) {
       position_.state = model_.resizeState(position_.state);
@@ -155,6 +161,7 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
       r.sigmaXYoverP = P != 0 ? s.stress.total.xy / P : 0;
       r.rattlers = s.count.rattlers;
       r.maxOverlap = s.maxOverlap;
+      r.unconfirmedJams = confirmation.unconfirmed();
       for (auto* o : observers_) {
         o->onSample(s);
         o->onStageEnd(s, r);

@@ -12,6 +12,8 @@ std::vector<ParameterDecl> stagePlanParameters() {
           realParameter("protocol", "max_stage_time", "t0", "1e7", 0, 1e15, "a stage also ends after this time", true),
           realParameter("protocol", "velocity_threshold", "a gdot0", "1e-3", 0, 1, "jammed: max |V_i| below this ...", true),
           realParameter("protocol", "rate_threshold", "gdot0", "1e-8", 0, 1, "... and |gdot| below this", true),
+          realParameter("protocol", "jam_confirmation_time", "t0", "1", 0, 1e6,
+                        "... after every step over this window (and at least 3 steps): a crossing that does not hold is counted in unconfirmed_jams"),
           integerParameter("integrator", "max_steps", "100000000", 1, 1e15,
                            "integrator steps allowed in the whole run; running out is a failure (diagnostic, exit 3)"),
           realParameter("output", "sample_strain", "", "0.01", 0, 10, "a time-series row at least every this much strain", true),

@@ -28,6 +28,7 @@ struct StageResult {
   int rattlers = 0;
   Real maxOverlap = 0;
   long steps = 0;
+  long unconfirmedJams = 0;  // located jams that did not hold over the confirmation window
   bool jammed() const { return end == StageEnd::Jammed; }
 };
 

@@ -14,6 +14,7 @@ struct StagePlan {
   Real maxStageTime = 1e7;               // safety stop for a stage that neither jams nor strains
   Real velocityThreshold = 1e-3;         // jammed: max_i |V_i| below this (a gdot0) ...
   Real rateThreshold = 1e-8;             // ... and |gdot| below this (gdot0)
+  Real jamConfirmationTime = 1;          // ... after every step for this long (t0), JamConfirmation.hpp
   Real sampleStrain = 0.01;              // a time-series row at least every this much strain
   int sampleSteps = 20;                  // ... or every this many steps (log-spaced near jamming)
   long maxSteps = 100'000'000;           // integrator steps allowed in the whole run: more is a failure

@@ -1,0 +1,77 @@
+// Jamming is a state, not a crossing (JamConfirmation.hpp): a rate that passes through zero while
+// the velocities are small is not a jam; a state that stays below both thresholds is.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "shearjam/protocol/JamConfirmation.hpp"
+
+namespace shearjam {
+namespace {
+
+constexpr Real kRateThreshold = 1e-8;
+
+// Feeds a rate signal gdot(t) sampled at steps of dt, with max|V| below its threshold throughout;
+// a candidate wherever |gdot| falls below the threshold. Returns the verdict at the end.
+JamConfirmation::Verdict feed(JamConfirmation& c, Real (*gdot)(Real), Real dt, int steps) {
+  JamConfirmation::Verdict last = JamConfirmation::Verdict::Flowing;
+  bool wasBelow = false;
+  for (int k = 1; k <= steps; ++k) {
+    const Real t = k * dt;
+    const bool below = std::abs(gdot(t)) < kRateThreshold;
+    last = c.observe(t, below, below && !wasBelow);
+    wasBelow = below;
+    if (last == JamConfirmation::Verdict::Confirmed) break;
+  }
+  return last;
+}
+
+// The rate flickers through zero (-7.8e-6 to +7.8e-6, as seen at N = 128, phi = 0.80): it is
+// below 1e-8 only at the one step that lands next to the zero.
+Real flickering(Real t) { return 7.8e-6 * std::sin(2 * M_PI * (t - 0.5) / 4); }
+// A rate that decays exponentially: a real jam.
+Real decaying(Real t) { return 1e-3 * std::exp(-2 * t); }
+
+TEST(JamConfirmation, RateCrossingZeroIsNotAJam) {
+  JamConfirmation c(1.0);
+  // dt = 0.5 puts a step exactly on the zero at t = 0.5, then 1e-6 away from it.
+  const JamConfirmation::Verdict v = feed(c, flickering, 0.5, 40);
+  EXPECT_NE(v, JamConfirmation::Verdict::Confirmed);
+  EXPECT_GE(c.unconfirmed(), 2) << "each pass through zero is a rejected candidate";
+}
+
+TEST(JamConfirmation, DecayingRateIsConfirmedAfterTheWindow) {
+  JamConfirmation c(1.0);
+  const Real dt = 0.1;
+  JamConfirmation::Verdict v = JamConfirmation::Verdict::Flowing;
+  Real confirmedAt = -1;
+  bool wasBelow = false;
+  for (int k = 1; k <= 200 && v != JamConfirmation::Verdict::Confirmed; ++k) {
+    const Real t = k * dt;
+    const bool below = decaying(t) < kRateThreshold;
+    v = c.observe(t, below, below && !wasBelow);
+    wasBelow = below;
+    if (v == JamConfirmation::Verdict::Confirmed) confirmedAt = t;
+  }
+  ASSERT_EQ(v, JamConfirmation::Verdict::Confirmed);
+  const Real crossing = std::log(1e-3 / kRateThreshold) / 2;  // 5.76
+  EXPECT_GE(confirmedAt, crossing + 1.0 - 1e-12);
+  EXPECT_LT(confirmedAt, crossing + 1.0 + 2 * dt);
+  EXPECT_EQ(c.unconfirmed(), 0);
+}
+
+TEST(JamConfirmation, NeedsSeveralStepsEvenWhenOneStepCoversTheWindow) {
+  JamConfirmation c(1.0);
+  EXPECT_EQ(c.observe(0, true, true), JamConfirmation::Verdict::Pending);
+  EXPECT_EQ(c.observe(5, true, false), JamConfirmation::Verdict::Pending);
+  EXPECT_EQ(c.observe(10, true, false), JamConfirmation::Verdict::Pending);
+  EXPECT_EQ(c.observe(15, true, false), JamConfirmation::Verdict::Confirmed);
+}
+
+TEST(JamConfirmation, ZeroWindowConfirmsAtOnce) {
+  JamConfirmation c(0);
+  EXPECT_EQ(c.observe(1, true, true), JamConfirmation::Verdict::Confirmed);
+}
+
+}  // namespace
+}  // namespace shearjam
