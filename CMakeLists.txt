@@ -67,6 +67,12 @@ target_compile_definitions(shearjam_tests PRIVATE
 include(GoogleTest)
 gtest_discover_tests(shearjam_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
+# The stability suite: hard cases that must stay numerically stable (ctest -L stability).
+file(GLOB SHEARJAM_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/stability/*.cpp)
+add_executable(shearjam_stability_tests ${SHEARJAM_STABILITY_SOURCES})
+target_link_libraries(shearjam_stability_tests PRIVATE shearjam_app GTest::gtest GTest::gtest_main)
+gtest_discover_tests(shearjam_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS stability)
+
 if(SHEARJAM_BENCH)
   find_package(benchmark QUIET)
   file(GLOB SHEARJAM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the built-in default case with `key=value` overrides through the same path a user's run
 // takes (schema defaults, case parsing, RunSetup), with optional observers. N = 64 unless overridden.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,9 @@ struct UserCaseRun {
   std::unique_ptr<StressControlledModel> model;
 
   explicit UserCaseRun(std::vector<std::string> overrides) {
-    overrides.insert(overrides.begin(), "system.particles=64");
+    const bool sized = std::any_of(overrides.begin(), overrides.end(),
+                                   [](const std::string& o) { return o.rfind("system.particles=", 0) == 0; });
+    if (!sized) overrides.insert(overrides.begin(), "system.particles=64");
     const io::Case c = io::parseCaseText(app::kDefaultCase, "test case", app::caseSchema(), overrides);
     setup = app::setupFromCase(c);
     setup.initial = app::makeInitialConfiguration(c, setup.scene);

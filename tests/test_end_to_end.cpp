@@ -80,28 +80,13 @@ TEST(EndToEnd, SameSeedGivesIdenticalResults) {
   EXPECT_EQ(a.result.finalState, b.result.finalState);
 }
 
-// The hard cases must finish without an integrator failure (a failure throws).
-TEST(EndToEndHardCases, NearIsotropicJamming) {
-  const RunOutcome r = runCase({"system.area_fraction=0.86"});
-  for (const StageResult& s : r.result.stages) EXPECT_TRUE(s.jammed());
-}
-
-TEST(EndToEndHardCases, HundredTimesStifferContacts) {
-  const RunOutcome r = runCase({"system.area_fraction=0.82", "contact.normal_stiffness=200000", "protocol.stage=1"});
-  EXPECT_TRUE(r.result.stages[0].jammed());
-  EXPECT_LT(r.result.stages[0].maxOverlap, 2e-3);
-}
-
-TEST(EndToEndHardCases, SmallLubricationRegularisation) {
-  const RunOutcome r = runCase({"system.area_fraction=0.82", "lubrication.regularisation=1e-4", "protocol.stage=1"});
-  EXPECT_TRUE(r.result.stages[0].jammed());
-}
+// The other hard cases are in the stability suite (tests/stability, ctest -L stability).
 
 // Finite friction through a whole stage (seed 1 of the default case). It used to stall at strain
 // 0.054: a contact that had formed sliding, without a slip switch, grazed h = 0 with its spring
 // 37 times outside the Coulomb cone, so the tangential force jumped by ~7 at every touch. Now the
 // stage runs to its jammed state (strain 0.169, about 3700 steps).
-TEST(EndToEndHardCases, SlidingFriction) {
+TEST(EndToEnd, SlidingFriction) {
   // A step budget, so that a stall fails in seconds (a failure throws).
   const RunOutcome r = runCase({"system.area_fraction=0.82", "effects.friction=0.5", "protocol.stage=1",
                                 "integrator.max_steps=6000"});
