@@ -323,14 +323,55 @@ TEST_F(Cli, GenerateThenRunWritesEveryOutput) {
   EXPECT_EQ(hiddenFiles(run), std::vector<std::string>{});
   EXPECT_EQ(hiddenFiles(run / "snapshots"), std::vector<std::string>{});
 
-  // analyse
+  // The stage analysis in summary.json: time averages and the stage-end network.
+  for (const char* key : {"Z_time_average", "sigma_xy_over_P_time_average", "shear_rate_time_average", "Z_min_sampled",
+                          "stressed_particles", "stressed_contacts", "orientation_histogram", "stage_end_snapshot"})
+    expectMember(s0, key, "stages[0]");
+  // The time average of gdot is the stage's strain over its duration, whatever the sampling.
+  EXPECT_NEAR(s0.at("shear_rate_time_average").asNumber(), s0.at("strain").asNumber() / s0.at("duration").asNumber(),
+              1e-8 * std::abs(s0.at("strain").asNumber() / s0.at("duration").asNumber()));
+  EXPECT_GE(s0.at("Z_min_sampled").asNumber(), s0.at("Z_min").asNumber());  // Z_min looks at every step
+  const io::JsonValue& histogram = s0.at("orientation_histogram");
+  ASSERT_EQ(histogram.size(), 36u);
+  double histogramTotal = 0;
+  for (std::size_t k = 0; k < histogram.size(); ++k) histogramTotal += histogram[k].asNumber();
+  EXPECT_EQ(histogramTotal, s0.at("stressed_contacts").asNumber());
+  EXPECT_GT(s0.at("stressed_particles").asNumber(), 0);
+  EXPECT_LT(s0.at("stressed_particles").asNumber(), 32);
+
+  // analyse recomputes the same stage fields from the files of a run whose summary lacks them
+  // (a run of an older version): strip them, analyse, and they are back as they were.
+  const std::string original = readFile(run / "summary.json");
+  io::JsonValue stripped = io::JsonValue::object(), strippedStages = io::JsonValue::array(), bare = io::JsonValue::object();
+  for (std::size_t k = 0; k < s0.size(); ++k)
+    if (s0.keyAt(k).find("time_average") == std::string::npos && s0.keyAt(k).find("stressed") == std::string::npos &&
+        s0.keyAt(k) != "orientation_histogram" && s0.keyAt(k) != "Z_min_sampled" && s0.keyAt(k) != "stage_end_snapshot")
+      bare.set(s0.keyAt(k), s0[k]);
+  ASSERT_EQ(bare.find("orientation_histogram"), nullptr);
+  strippedStages.append(bare);
+  for (std::size_t k = 0; k < summary.size(); ++k)
+    stripped.set(summary.keyAt(k), summary.keyAt(k) == "stages" ? strippedStages : summary[k]);
+  writeFile(run / "summary.json", stripped.dump(1));
   o = shearjam("analyse run");
   EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(readFile(run / "summary.json"), original);
   ASSERT_TRUE(fs::exists(run / "analysis.json"));
   const io::JsonValue analysis = io::parseJson(readFile(run / "analysis.json"), "analysis.json");
-  ASSERT_TRUE(analysis.isArray());
-  EXPECT_EQ(analysis.size(), static_cast<std::size_t>(contacts));
+  EXPECT_EQ(analysis.at("min_contacts").asNumber(), 2);
+  EXPECT_EQ(analysis.at("snapshots").size(), static_cast<std::size_t>(contacts));
+  ASSERT_EQ(analysis.at("stages").size(), 1u);
+  EXPECT_EQ(analysis.at("stages")[0].at("orientation_histogram"), histogram);
+  // The last snapshot is the stage end: its Z is the summary's.
+  const io::JsonValue& snaps = analysis.at("snapshots");
+  EXPECT_NEAR(snaps[snaps.size() - 1].at("Z").asNumber(), s0.at("Z").asNumber(), 1e-12);
   EXPECT_EQ(hiddenFiles(run), std::vector<std::string>{});
+  // Another rattler rule is an option; a bad value is refused.
+  o = shearjam("analyse run --min-contacts 3");
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(io::parseJson(readFile(run / "analysis.json")).at("min_contacts").asNumber(), 3);
+  o = shearjam("analyse run --min-contacts two");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("--min-contacts"), std::string::npos) << o.err;
 }
 
 TEST_F(Cli, AnalyseOfANonRunIsRefused) {

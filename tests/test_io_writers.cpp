@@ -14,6 +14,7 @@
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
 #include "shearjam/io/ExtendedXyz.hpp"
+#include "shearjam/io/ExtendedXyzReader.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/io/NumberText.hpp"
 #include "shearjam/io/TsvTable.hpp"
@@ -354,6 +355,35 @@ TEST(Xyz, EmptyFrame) {
   const auto lines = linesOf(formatXyz(frame));
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0], "0");
+}
+
+}  // namespace
+
+namespace {
+
+using XyzReadTest = OutputTest;
+
+TEST_F(XyzReadTest, ColumnsReadBackAsWritten) {
+  const fs::path file = directory_ / "frame.xyz";
+  std::ofstream(file) << formatXyz(twoParticleFrame());
+  EXPECT_EQ(readXyzColumn(file, "radius"), (std::vector<double>{1.0, 1.4}));
+  EXPECT_EQ(readXyzColumn(file, "velocity"), (std::vector<double>{0.1, 0.2, -0.3, 0.4}));
+  EXPECT_EQ(readXyzColumn(file, "contacts"), (std::vector<double>{3, 0}));
+  EXPECT_EQ(readXyzColumn(file, "pos"), (std::vector<double>{1, 2, 0, 3.5, 4, 0}));
+  try {
+    readXyzColumn(file, "pressure");
+    ADD_FAILURE() << "a missing column was read";
+  } catch (const shearjam::InputError& e) {
+    EXPECT_CONTAINS(e.what(), file.string());
+    EXPECT_CONTAINS(e.what(), "\"pressure\"");
+  }
+  std::ofstream(file) << "2\nProperties=id:I:1:pos:R:3\n0 1 2 0\n1 1 2\n";  // the second row is short
+  try {
+    readXyzColumn(file, "pos");
+    ADD_FAILURE() << "a short row was read";
+  } catch (const shearjam::InputError& e) {
+    EXPECT_CONTAINS(e.what(), "line 4");
+  }
 }
 
 }  // namespace

@@ -2,11 +2,21 @@
 
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 namespace shearjam {
 
+int orientationBin(Vec2 n) {
+  Real angle = std::atan2(n.y, n.x);  // in [-pi, pi]
+  if (angle < 0) angle += M_PI;
+  if (angle >= M_PI) angle -= M_PI;  // n = (-1, +0) gives exactly pi: the same direction as (1, 0)
+  const int bin = static_cast<int>(angle / M_PI * kOrientationBins);
+  return bin < kOrientationBins ? bin : kOrientationBins - 1;  // rounding just below pi
+}
+
 StressedNetwork findStressedNetwork(const std::vector<Real>& pressure, const std::vector<PairIndex>& contacts,
                                     const std::vector<Vec2>& normals) {
+  if (normals.size() != contacts.size()) throw std::invalid_argument("findStressedNetwork: one normal per contact");
   StressedNetwork out;
   const std::size_t n = pressure.size();
   out.stressed.assign(n, false);
@@ -19,11 +29,7 @@ StressedNetwork findStressedNetwork(const std::vector<Real>& pressure, const std
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     if (!out.stressed[contacts[k].i] || !out.stressed[contacts[k].j]) continue;
     ++out.stressedContacts;
-    Real angle = std::atan2(normals[k].y, normals[k].x);
-    if (angle < 0) angle += M_PI;  // n and -n are the same contact direction
-    int bin = static_cast<int>(angle / M_PI * 36);
-    if (bin >= 36) bin = 35;
-    ++out.orientationHistogram[bin];
+    ++out.orientationHistogram[orientationBin(normals[k])];
   }
   return out;
 }

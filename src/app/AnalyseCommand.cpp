@@ -1,53 +1,73 @@
-// shearjam analyse DIR: recompute the analysis of a run from its files (the snapshots' contact
-// lists): non-rattler contact numbers and stressed-contact orientation histograms.
+// shearjam analyse DIR [--min-contacts K]: recompute the analysis of a run from its files, so that
+// runs already on disk (and runs of older versions) get what a new run writes:
+//  - for every snapshot's contact list, the non-rattler contact number (rattlers: fewer than K
+//    contacts among non-rattlers, K = 2 by default, the rule the runs use; model.md §6);
+//  - for every stage, the time averages of Z, sigma_xy/P and gdot, the stressed particles of the
+//    stage-end state and the orientation histogram of the contacts between them.
+// Writes DIR/analysis.json and adds the stage fields to DIR/summary.json when there is one.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "shearjam/analysis/Rattlers.hpp"
-#include "shearjam/app/CaseSchema.hpp"
 #include "shearjam/app/CommandLine.hpp"
 #include "shearjam/app/Commands.hpp"
+#include "shearjam/app/StageAnalysis.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
-#include "shearjam/io/CaseParser.hpp"
 #include "shearjam/io/Json.hpp"
+#include "shearjam/io/NumberText.hpp"
+#include "shearjam/io/TextFile.hpp"
 #include "shearjam/io/TsvTable.hpp"
 
 namespace shearjam::app {
+namespace fs = std::filesystem;
 
-int analyseCommand(const std::vector<std::string>& args) {
-  const CommandLine cl = parseCommandLine(args, {});
-  if (cl.help || cl.positional.size() != 1) {
-    std::fputs("usage: shearjam analyse DIR\nRecomputes Z (rattlers removed) for every snapshot of a run and writes DIR/analysis.json.\n",
-               cl.help ? stdout : stderr);
-    return cl.help ? 0 : 2;
-  }
-  const std::filesystem::path dir = cl.positional[0];
-  const std::filesystem::path runJson = dir / "run.json";
-  if (!std::filesystem::exists(runJson)) throw InputError(dir.string() + ": not a shearjam run (no run.json)");
-  std::ifstream in(runJson);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const io::JsonValue run = io::parseJson(ss.str(), runJson.string());
-  const int particles = static_cast<int>(run.at("particles").asNumber());
-  const io::Case c = io::parseCaseText(run.at("case").asString(), runJson.string(), caseSchema());
-  const bool frictional = c.offOrRealOrInfinity("effects", "friction").has_value();
-  if (!std::filesystem::is_directory(dir / "snapshots"))
-    throw InputError(dir.string() + ": the run has no snapshots/ folder to analyse");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir / "snapshots"))
-    if (e.path().string().size() > 13 && e.path().string().rfind(".contacts.tsv") == e.path().string().size() - 13)
+namespace {
+
+const char* const kAnalyseHelp =
+    "usage: shearjam analyse DIR [--min-contacts K]\n"
+    "Recomputes the analysis of the run in DIR from its files: Z with rattlers removed for every\n"
+    "snapshot (rattlers: fewer than K contacts among non-rattlers; default 2, the runs' rule), and\n"
+    "for every stage the time averages of Z, sigma_xy/P and the shear rate, the stressed particles\n"
+    "and the contact-orientation histogram of the stage-end state. Writes DIR/analysis.json and adds\n"
+    "the stage fields to DIR/summary.json.\n";
+
+io::JsonValue readJsonFile(const fs::path& file) {
+  return io::parseJson(io::readTextFile(file, "JSON file"), file.string());
+}
+
+// A copy of `object` with member `key` replaced.
+io::JsonValue withMember(const io::JsonValue& object, const std::string& key, io::JsonValue value) {
+  io::JsonValue out = io::JsonValue::object();
+  for (std::size_t k = 0; k < object.size(); ++k) out.set(object.keyAt(k), object[k]);
+  out.set(key, std::move(value));
+  return out;
+}
+
+io::JsonValue snapshotCounts(const fs::path& snapshots, int particles, int minContacts) {
+  std::vector<fs::path> files;
+  const std::string tail = ".contacts.tsv";
+  for (const auto& e : fs::directory_iterator(snapshots)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
       files.push_back(e.path());
+  }
   std::sort(files.begin(), files.end());
   io::JsonValue out = io::JsonValue::array();
   for (const auto& f : files) {
     const io::TsvData t = io::readTsv(f);
     std::vector<PairIndex> contacts;
     const auto ci = t.column("i"), cj = t.column("j");
-    for (std::size_t k = 0; k < ci.size(); ++k) contacts.push_back({static_cast<int>(ci[k]), static_cast<int>(cj[k])});
-    const ContactCount count = countContacts(particles, contacts, rattlerThreshold(frictional));
+    for (std::size_t k = 0; k < ci.size(); ++k) {
+      if (!(ci[k] >= 0 && ci[k] < particles && cj[k] >= 0 && cj[k] < particles))
+        throw InputError(f.string() + ": row " + std::to_string(k + 2) + ": particle index out of range");
+      contacts.push_back({static_cast<int>(ci[k]), static_cast<int>(cj[k])});
+    }
+    const ContactCount count = countContacts(particles, contacts, minContacts);
     io::JsonValue s = io::JsonValue::object();
     s.set("snapshot", f.filename().string());
     s.set("contacts", static_cast<double>(contacts.size()));
@@ -56,7 +76,82 @@ int analyseCommand(const std::vector<std::string>& args) {
     out.append(s);
     std::printf("%s\tZ %.4f\trattlers %d\n", f.filename().c_str(), count.Z, count.rattlers);
   }
+  return out;
+}
+
+// The number of stages: summary.json's, or else the time series'.
+int stageCount(const fs::path& dir) {
+  if (fs::exists(dir / "summary.json")) return static_cast<int>(readJsonFile(dir / "summary.json").at("stages").size());
+  if (!fs::exists(dir / "timeseries.tsv")) return 0;
+  int n = 0;
+  for (double s : io::readTsv(dir / "timeseries.tsv").column("stage")) n = std::max(n, static_cast<int>(s) + 1);
+  return n;
+}
+
+}  // namespace
+
+int analyseCommand(const std::vector<std::string>& args) {
+  const CommandLine cl = parseCommandLine(args, {"--min-contacts"});
+  // parseCommandLine hands flags it does not know itself back as positionals, value included.
+  std::vector<std::string> positional;
+  int minContacts = kRattlerMinContacts;
+  for (std::size_t k = 0; k < cl.positional.size(); ++k) {
+    if (cl.positional[k] != "--min-contacts") {
+      positional.push_back(cl.positional[k]);
+      continue;
+    }
+    const auto v = k + 1 < cl.positional.size() ? io::parseReal(cl.positional[k + 1]) : std::nullopt;
+    if (!v || *v != std::floor(*v) || *v < 1 || *v > 12)
+      throw InputError("analyse: --min-contacts needs a whole number from 1 to 12");
+    minContacts = static_cast<int>(*v);
+    ++k;
+  }
+  if (cl.help || positional.size() != 1) {
+    std::fputs(kAnalyseHelp, cl.help ? stdout : stderr);
+    return cl.help ? 0 : 2;
+  }
+  const fs::path dir = positional[0];
+  const fs::path runJson = dir / "run.json";
+  if (!fs::exists(runJson)) throw InputError(dir.string() + ": not a shearjam run (no run.json)");
+  const int particles = static_cast<int>(readJsonFile(runJson).at("particles").asNumber());
+  if (!fs::is_directory(dir / "snapshots"))
+    throw InputError(dir.string() + ": the run has no snapshots/ folder to analyse");
+
+  io::JsonValue out = io::JsonValue::object();
+  out.set("min_contacts", minContacts);
+  out.set("snapshots", snapshotCounts(dir / "snapshots", particles, minContacts));
+
+  const int stages = stageCount(dir);
+  const std::vector<StageAnalysis> analysis = analyseStages(dir, stages);
+  io::JsonValue stagesOut = io::JsonValue::array();
+  for (int s = 0; s < stages; ++s) {
+    io::JsonValue j = io::JsonValue::object();
+    j.set("stage", s);
+    addStageAnalysis(j, analysis[s]);
+    stagesOut.append(j);
+    const StageAnalysis& a = analysis[s];
+    if (a.averages)
+      std::printf("stage %d\t<Z> %.4f\t<sigma_xy>/<P> %.4f\t<gdot> %.4g", s, a.averages->Z, a.averages->sigmaXYoverP,
+                  a.averages->shearRate);
+    else
+      std::printf("stage %d\t(no time series)", s);
+    if (a.network) std::printf("\tstressed %d (%d contacts)", a.network->stressedParticles, a.network->stressedContacts);
+    std::printf("\n");
+  }
+  out.set("stages", stagesOut);
   io::writeFileAtomically(dir / "analysis.json", out.dump(1));
+
+  if (fs::exists(dir / "summary.json")) {
+    const io::JsonValue summary = readJsonFile(dir / "summary.json");
+    const io::JsonValue& old = summary.at("stages");
+    io::JsonValue merged = io::JsonValue::array();
+    for (std::size_t s = 0; s < old.size(); ++s) {
+      io::JsonValue j = old[s];
+      addStageAnalysis(j, analysis[s]);
+      merged.append(j);
+    }
+    io::writeFileAtomically(dir / "summary.json", withMember(summary, "stages", merged).dump(1));
+  }
   return 0;
 }
 

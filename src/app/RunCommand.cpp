@@ -17,6 +17,7 @@
 #include "shearjam/app/RunMetadata.hpp"
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/app/RunSetup.hpp"
+#include "shearjam/app/StageAnalysis.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
 #include "shearjam/io/CaseParser.hpp"
@@ -134,7 +135,9 @@ int runCommand(const std::vector<std::string>& args) {
 
   io::JsonValue run = io::JsonValue::object();
   run.set("case", p.theCase->toIni());
-  run.set("case_source", std::filesystem::absolute(p.theCase->sourceName()).string());
+  // A case file by its absolute path; the embedded default case by its name alone.
+  const std::string source = p.theCase->sourceName();
+  run.set("case_source", std::filesystem::exists(source) ? std::filesystem::absolute(source).string() : source);
   run.set("versions", versionsJson());
   run.set("seed", static_cast<double>(p.theCase->integer("system", "seed")));
   run.set("host", hostName());
@@ -195,7 +198,7 @@ int runCommand(const std::vector<std::string>& args) {
   io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   io::JsonValue summary = io::JsonValue::object();
-  summary.set("stages", stagesJson(result.stages));
+  summary.set("stages", summaryStagesJson(result.stages, dir));  // with the stage analysis
   summary.set("solver", countersJson(result.counters, result.factorizations));
   summary.set("pair_list_builds", result.pairListBuilds);
   summary.set("wall_seconds", wall);

@@ -18,7 +18,8 @@ const char* const kUsage =
     "                 run a case (without CASE.ini: the embedded default, the paper's reversal test)\n"
     "  generate [CASE.ini] [--set ...] --out FILE\n"
     "                 write the case's initial configuration to FILE\n"
-    "  analyse DIR    recompute the analysis of a finished run from its files\n"
+    "  analyse DIR [--min-contacts K]\n"
+    "                 recompute the analysis of a run from its files (analysis.json, summary.json)\n"
     "  case --schema  print every case-file key (--markdown: as docs/case-file.md)\n"
     "  --version      print the version\n"
     "  --help         this text; `shearjam <command> --help` for one command\n";

@@ -19,16 +19,16 @@ Sample makeSample(const StressControlledModel& model, const Evaluation& e, Real 
     s.contactNormals.push_back(g.n);
     s.maxOverlap = std::max(s.maxOverlap, -g.gap);
   }
-  s.count = countContacts(static_cast<int>(e.position.size()), s.contacts, rattlerThreshold(model.friction().has_value()));
+  s.count = countContacts(static_cast<int>(e.position.size()), s.contacts, kRattlerMinContacts);
   s.factorizations = model.factorizations();
   return s;
 }
 
-ContactCount contactNumber(const StressControlledModel& model, const Evaluation& e) {
+ContactCount contactNumber(const StressControlledModel&, const Evaluation& e) {  // one rattler rule for every model
   std::vector<PairIndex> contacts;
   for (const PairGeometry& g : e.pairs)
     if (g.gap < 0) contacts.push_back({g.i, g.j});
-  return countContacts(static_cast<int>(e.position.size()), contacts, rattlerThreshold(model.friction().has_value()));
+  return countContacts(static_cast<int>(e.position.size()), contacts, kRattlerMinContacts);
 }
 
 }  // namespace shearjam

@@ -1,6 +1,7 @@
 #pragma once
 // Rattler removal and the contact number Z (model.md §6): particles with fewer than minContacts
-// contacts among the remaining ones are removed, repeatedly, until none is left to remove.
+// contacts among the remaining ones are removed, repeatedly, until none is left to remove (the
+// k-core of the contact graph with k = minContacts); Z = 2 N_c / N over what remains.
 #include <vector>
 
 #include "shearjam/geometry/NeighbourList.hpp"
@@ -15,9 +16,13 @@ struct ContactCount {
   Real Z = 0;        // 2 N_c / (N - rattlers); 0 when everything rattles
 };
 
-// minContacts: d = 2 for frictional discs, d + 1 = 3 without friction.
 ContactCount countContacts(int particles, const std::vector<PairIndex>& contacts, int minContacts);
 
-inline int rattlerThreshold(bool frictional) { return frictional ? 2 : 3; }
+// The rule used for every friction coefficient, mu = 0 included: a rattler has fewer than two
+// contacts with non-rattlers (paper Sec. 3, "Shear reversal test"). The d + 1 = 3 rule of
+// frictionless packings empties the whole network in about half of the flowing states at mu = 0
+// (model.md §6 gives the measurement and the reasons); `shearjam analyse --min-contacts 3`
+// recomputes a run with it.
+inline constexpr int kRattlerMinContacts = 2;
 
 }  // namespace shearjam
