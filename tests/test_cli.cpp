@@ -386,6 +386,33 @@ TEST_F(Cli, AnalyseOfANonRunIsRefused) {
   EXPECT_EQ(o.status, 2);
 }
 
+// run.json says how the run started: the relaxed contact-free packing below jamming (no contact
+// at t = 0), the minimum-overlap state above it; and where the case came from.
+TEST_F(Cli, RunJsonRecordsTheInitialStateAndTheCaseSource) {
+  const std::string quick = " --set system.particles=32 --set protocol.stage=1 --set protocol.max_strain=0.005 --quiet";
+  Outcome o = shearjam("run --set system.area_fraction=0.75" + quick + " --out below");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const io::JsonValue below = io::parseJson(readFile(path("below") / "run.json"));
+  EXPECT_EQ(below.at("initial_state").asString(), "contact_free");
+  EXPECT_GE(below.at("initial_min_gap").asNumber(), 0.01);  // system.min_gap's default
+  EXPECT_EQ(below.at("initial_max_overlap").asNumber(), 0);
+  EXPECT_EQ(below.at("case_source").asString(), "default case");
+  const io::TsvData t = io::readTsv(path("below") / "timeseries.tsv");
+  ASSERT_FALSE(t.rows.empty());
+  EXPECT_EQ(t.column("time")[0], 0);
+  EXPECT_EQ(t.column("contacts")[0], 0) << "Z at t = 0 is 0 below jamming";
+  EXPECT_EQ(t.column("Z_nonrattler")[0], 0);
+
+  const std::string f = caseFile("[system]\narea_fraction = 0.87\n");
+  o = shearjam("run " + quoted(f) + quick + " --out above");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const io::JsonValue above = io::parseJson(readFile(path("above") / "run.json"));
+  EXPECT_EQ(above.at("initial_state").asString(), "minimum_overlap");
+  EXPECT_LT(above.at("initial_min_gap").asNumber(), 0);
+  EXPECT_DOUBLE_EQ(above.at("initial_max_overlap").asNumber(), -above.at("initial_min_gap").asNumber());
+  EXPECT_EQ(above.at("case_source").asString(), f);
+}
+
 TEST_F(Cli, SameSeedGivesIdenticalStages) {
   const std::string args = "run --set system.particles=32 --set system.area_fraction=0.75 --set system.seed=3 "
                            "--set protocol.stage=1 --set protocol.stage=-1 --set protocol.max_strain=0.03 --quiet ";
@@ -443,6 +470,9 @@ TEST_F(Cli, ShippedCaseFilesParse) {
     }
     if (name == "reversal_phi077.ini") {
       EXPECT_EQ(c.real("system", "area_fraction"), 0.77);
+      // Its comment names the embedded default case's N: keep it true.
+      const io::Case builtIn = io::parseCaseText(app::kDefaultCase, "default case", app::caseSchema());
+      EXPECT_NE(text.find("same test at N = " + std::to_string(builtIn.integer("system", "particles"))), std::string::npos);
       EXPECT_TRUE(std::isinf(*c.offOrRealOrInfinity("effects", "friction")));
       EXPECT_EQ(stages, (std::vector<double>{1, -1, 0}));
     }

@@ -44,8 +44,8 @@ int generateCommand(const std::vector<std::string>& args) {
   d.position = init.position;
   d.angle = init.angle;
   io::writeConfiguration(*cl.out, d);
-  std::fprintf(stderr, "wrote %zu particles to %s (largest overlap %.3g a)\n", d.radius.size(), cl.out->c_str(),
-               init.maxOverlap);
+  std::fprintf(stderr, "wrote %zu particles to %s (%s, smallest gap %.3g a, %ld relaxation steps)\n",
+               d.radius.size(), cl.out->c_str(), init.state.c_str(), init.minGap, init.relaxationSteps);
   return 0;
 }
 

@@ -22,6 +22,7 @@
 #include "shearjam/io/AtomicFile.hpp"
 #include "shearjam/io/CaseParser.hpp"
 #include "shearjam/io/ConfigurationFile.hpp"
+#include "shearjam/io/TextFile.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
 
 namespace shearjam::app {
@@ -147,6 +148,13 @@ int runCommand(const std::vector<std::string>& args) {
   box.append(setup.scene.ly);
   run.set("box", box);
   run.set("initial_max_overlap", setup.initial.maxOverlap);
+  run.set("initial_state", setup.initial.state);
+  run.set("initial_min_gap", setup.initial.minGap);
+  if (cl.resume) {  // the initial state is the one the interrupted run recorded
+    const io::JsonValue before = io::parseJson(io::readTextFile(dir / "run.json", "run record"), (dir / "run.json").string());
+    for (const char* key : {"initial_max_overlap", "initial_state", "initial_min_gap"})
+      if (const io::JsonValue* v = before.find(key)) run.set(key, *v);
+  }
   if (cl.resume) run.set("resumed_from_time", p.start.time);
   io::writeFileAtomically(dir / "run.json", run.dump(1));
 

@@ -1,5 +1,7 @@
 #include "shearjam/app/RunSetup.hpp"
 
+#include <algorithm>
+
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/geometry/RandomPacking.hpp"
 #include "shearjam/io/ConfigurationFile.hpp"
@@ -63,6 +65,9 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
     init.position = d.position;
     init.angle = d.angle.empty() ? std::vector<Real>(d.position.size(), 0.0) : d.angle;
     init.strain = d.strain;
+    init.state = "configuration_file";
+    init.minGap = smallestGap(Packing{d.Lx, d.Ly, d.radius, d.position});
+    init.maxOverlap = std::max(0.0, -init.minGap);
     return init;
   }
   PackingSettings p;
@@ -70,6 +75,8 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
   p.areaFraction = c.real("system", "area_fraction");
   p.sizeRatio = c.real("system", "size_ratio");
   p.seed = static_cast<unsigned long>(c.integer("system", "seed"));
+  p.minGap = c.real("system", "min_gap");
+  p.relaxation = c.string("system", "relaxation") == "brownian" ? PackingRelaxation::Brownian : PackingRelaxation::Fire;
   const Packing packing = makeRandomPacking(p);
   scene.lx = packing.lx;
   scene.ly = packing.ly;
@@ -77,6 +84,9 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
   init.position = packing.position;
   init.angle.assign(packing.position.size(), 0.0);
   init.maxOverlap = packing.maxOverlap;
+  init.minGap = packing.minGap;
+  init.state = packingStateName(packing);
+  init.relaxationSteps = packing.iterations;
   return init;
 }
 

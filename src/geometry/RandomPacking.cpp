@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/geometry/NeighbourList.hpp"
+#include "shearjam/geometry/PackingRelaxation.hpp"
 
 namespace shearjam {
 namespace {
@@ -14,25 +16,9 @@ namespace {
 // distribution implementation, so the same seed gives the same file everywhere.
 Real uniform01(std::mt19937_64& rng) { return static_cast<Real>(rng() >> 11) * 0x1.0p-53; }
 
-struct OverlapForces {
-  std::vector<Vec2> force;
-  Real maxOverlap = 0;
-};
-
-OverlapForces overlapForces(const Packing& p, const LeesEdwardsBox& box, const NeighbourList& list) {
-  OverlapForces out;
-  out.force.assign(p.position.size(), Vec2{});
-  for (const PairIndex& q : list.pairs()) {
-    const Vec2 r = box.separation(p.position[q.i], p.position[q.j], 0).r;
-    const Real dist = norm(r), overlap = p.radius[q.i] + p.radius[q.j] - dist;
-    if (overlap <= 0) continue;
-    out.maxOverlap = std::max(out.maxOverlap, overlap);
-    const Vec2 f = overlap * (r / dist);  // unit stiffness; pushes j away from i
-    out.force[q.j] += f;
-    out.force[q.i] -= f;
-  }
-  return out;
-}
+// Near jamming the discs inflated by g / 2 may jam although the real ones do not: the gap is then
+// halved, down to g / 64, before the packing counts as jammed.
+constexpr int kGapHalvings = 6;
 
 }  // namespace
 
@@ -54,57 +40,71 @@ Packing placeAtRandom(const PackingSettings& s) {
   return p;
 }
 
-void relaxOverlaps(Packing& p, const PackingSettings& s) {
+void relaxPacking(Packing& p, const PackingSettings& s) {
+  if (!(s.minGap > 0)) throw InputError("the minimum gap of a packing must be positive");
   const LeesEdwardsBox box(p.lx, p.ly);
-  NeighbourList list(box, p.radius, 0, 0.4);
-  list.build(p.position, 0);
-  // FIRE with unit masses and the published parameters.
-  const Real dtMax = 0.5, fInc = 1.1, fDec = 0.5, alphaStart = 0.1, fAlpha = 0.99;
-  const int nMin = 5;
-  Real dt = 0.05, alpha = alphaStart;
-  int sinceNegative = 0;
-  std::vector<Vec2> v(p.position.size());
-  OverlapForces f = overlapForces(p, box, list);
-  long it = 0;
-  for (; it < s.maxIterations && f.maxOverlap > s.targetOverlap; ++it) {
-    Real power = 0, vv = 0, ff = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      power += dot(f.force[i], v[i]);
-      vv += dot(v[i], v[i]);
-      ff += dot(f.force[i], f.force[i]);
+  // The noise of the Brownian-like relaxation has its own stream, so that the placement of a seed
+  // is the same for both relaxations.
+  std::mt19937_64 noise(s.seed ^ 0x9e3779b97f4a7c15ULL);
+  const auto relax = [&](Real margin) {
+    return s.relaxation == PackingRelaxation::Fire
+               ? relaxFire(box, p.radius, p.position, margin, s.maxIterations)
+               : relaxBrownian(box, p.radius, p.position, margin, s.maxIterations, noise);
+  };
+  p.iterations = 0;
+  p.contactFree = false;
+  p.gapReached = 0;
+  Real margin = s.minGap;
+  for (int k = 0; k <= kGapHalvings; ++k, margin /= 2) {
+    const RelaxationResult r = relax(margin);
+    p.iterations += r.iterations;
+    if (r.reached) {
+      p.contactFree = true;
+      p.gapReached = margin;
+      break;
     }
-    // A packing above jamming keeps finite overlaps: stop when the forces have vanished.
-    if (ff < 1e-24 * static_cast<Real>(v.size())) break;
-    if (power > 0) {
-      const Real scale = alpha * std::sqrt(vv / ff);
-      for (std::size_t i = 0; i < v.size(); ++i) v[i] = (1 - alpha) * v[i] + scale * f.force[i];
-      if (++sinceNegative > nMin) {
-        dt = std::min(dt * fInc, dtMax);
-        alpha *= fAlpha;
-      }
-    } else {
-      sinceNegative = 0;
-      dt *= fDec;
-      alpha = alphaStart;
-      std::fill(v.begin(), v.end(), Vec2{});
-    }
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      v[i] += dt * f.force[i];
-      p.position[i] += dt * v[i];
-    }
-    if (list.skinUsed(p.position, 0) > 0.5) list.build(p.position, 0);
-    f = overlapForces(p, box, list);
+  }
+  if (!p.contactFree) {
+    // Above isotropic jamming: the minimum of the overlap energy of the real discs (FIRE, which is
+    // the cheaper of the two relaxations; model.md §8).
+    const RelaxationResult r = relaxFire(box, p.radius, p.position, 0, s.maxIterations);
+    p.iterations += r.iterations;
   }
   for (auto& x : p.position) x = box.wrap(x, 0);
-  p.maxOverlap = f.maxOverlap;
-  p.iterations = it;
+  p.minGap = smallestGap(p);
+  p.contactFree = p.minGap > 0;
+  p.maxOverlap = std::max(Real(0), -p.minGap);
 }
 
+Real smallestGap(const Packing& p) {
+  const LeesEdwardsBox box(p.lx, p.ly);
+  NeighbourList list(box, p.radius, 0, 1.0);
+  list.build(p.position, 0);
+  Real gap = std::numeric_limits<Real>::infinity();
+  for (const PairIndex& q : list.pairs())
+    gap = std::min(gap, norm(box.separation(p.position[q.i], p.position[q.j], 0).r) - p.radius[q.i] - p.radius[q.j]);
+  return gap;
+}
+
+std::string packingStateName(const Packing& p) { return p.contactFree ? "contact_free" : "minimum_overlap"; }
+
 std::vector<ParameterDecl> packingParameters() {
+  ParameterDecl relaxation;
+  relaxation.section = "system";
+  relaxation.key = "relaxation";
+  relaxation.type = ParamType::Choice;
+  relaxation.defaultValue = "fire";
+  relaxation.choices = {"fire", "brownian"};
+  relaxation.help = "how the random placement is relaxed: FIRE or Brownian-like steps (model.md §8; fire is cheaper)";
   return {integerParameter("system", "particles", "500", 2, 1e7, "number of discs (N_small/N_large = size_ratio^2)"),
           realParameter("system", "area_fraction", "", "0.77", 0, 0.95, "phi = sum pi a_i^2 / (L_x L_y)", true),
           realParameter("system", "size_ratio", "a", "1.4", 1, 10, "radius of the large discs (small = 1)"),
-          integerParameter("system", "seed", "1", 0, 4294967295.0, "seed of the random initial configuration")};
+          integerParameter("system", "seed", "1", 0, 4294967295.0, "seed of the random initial configuration"),
+          realParameter("system", "min_gap", "a", "0.01", 0, 0.5,
+                        "below jamming every surface gap of the initial configuration is at least this (halved "
+                        "up to 6 times near jamming; model.md §8)",
+                        true),
+          relaxation};
 }
 
 }  // namespace shearjam

@@ -20,7 +20,7 @@ Eigen::Matrix2d NormalContact::forceJacobian(const PairGeometry& g) const {
 
 std::vector<ParameterDecl> normalContactParameters() {
   return {realParameter("contact", "normal_stiffness", "F0/a", "2000", 0, 1e9,
-                        "k_n; 2000 keeps the largest overlap below 2% of a for phi <= 0.84 (docs/performance.md)",
+                        "k_n; the paper takes it large enough that overlaps stay below 2% of a below isotropic jamming: check max_overlap in summary.json",
                         true)};
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Everything a run needs, built from a validated case: the scene, the initial configuration, the
 // integrator settings and the stress programme. No work is done before this succeeds.
+#include <string>
 #include <vector>
 
 #include "shearjam/dynamics/Scene.hpp"
@@ -15,6 +16,11 @@ struct InitialConfiguration {
   std::vector<Real> angle;
   Real strain = 0;
   Real maxOverlap = 0;  // after the relaxation
+  Real minGap = 0;      // the smallest surface gap (negative: an overlap)
+  // "contact_free" (a relaxed random packing below jamming), "minimum_overlap" (above it) or
+  // "configuration_file" (system.configuration); recorded in run.json.
+  std::string state;
+  long relaxationSteps = 0;  // of the random packing's relaxation (one force evaluation each)
 };
 
 struct OutputSettings {
