@@ -20,6 +20,8 @@ const char* const kUsage =
     "                 write the case's initial configuration to FILE\n"
     "  analyse DIR [--min-contacts K]\n"
     "                 recompute the analysis of a run from its files (analysis.json, summary.json)\n"
+    "  sweep SWEEP.ini --out DIR [--jobs N]\n"
+    "                 run every case of a sweep on N local workers and write DIR/sweep.tsv\n"
     "  case --schema  print every case-file key (--markdown: as docs/case-file.md)\n"
     "  --version      print the version\n"
     "  --help         this text; `shearjam <command> --help` for one command\n";
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "generate") return shearjam::app::generateCommand(args);
     if (command == "analyse" || command == "analyze") return shearjam::app::analyseCommand(args);
     if (command == "case") return shearjam::app::caseCommand(args);
+    if (command == "sweep") return shearjam::app::sweepCommand(args);
     std::fprintf(stderr, "shearjam: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const shearjam::InputError& e) {

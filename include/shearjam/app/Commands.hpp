@@ -10,5 +10,6 @@ int runCommand(const std::vector<std::string>& args);
 int generateCommand(const std::vector<std::string>& args);
 int analyseCommand(const std::vector<std::string>& args);
 int caseCommand(const std::vector<std::string>& args);
+int sweepCommand(const std::vector<std::string>& args);
 
 }  // namespace shearjam::app

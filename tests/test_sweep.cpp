@@ -1,0 +1,129 @@
+// shearjam sweep: the shipped smoke sweep expands into four runs, runs them on two workers and
+// aggregates one row per run and stage; a second call runs nothing; a run removed (as if the
+// sweep had been interrupted before it) is the only one run again; bad sweep files are refused
+// naming the file, [sweep] and the offending run before any work.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "shearjam/io/Json.hpp"
+#include "shearjam/io/NumberText.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path sourceDir() { return fs::path(SHEARJAM_REFERENCE_DIR).parent_path().parent_path(); }
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::vector<std::string>> readTable(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(readFile(p));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream l(line);
+    for (std::string c; std::getline(l, c, '\t');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+class Sweep : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("shearjam_sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                        "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  // Exit status; stderr into err_.
+  int shearjam(const std::string& args) {
+    const fs::path err = dir_ / "stderr.txt";
+    const int raw = std::system(("cd '" + dir_.string() + "' && '" SHEARJAM_BINARY "' " + args + " >/dev/null 2>'" +
+                                 err.string() + "'").c_str());
+    err_ = readFile(err);
+    return raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+  fs::path dir_;
+  std::string err_;
+};
+
+TEST_F(Sweep, SmokeSweepRunsResumesAndAggregates) {
+  const std::string smoke = (sourceDir() / "cases" / "sweep_smoke.ini").string();
+  ASSERT_EQ(shearjam("sweep '" + smoke + "' --out out --jobs 2"), 0) << err_;
+  EXPECT_NE(err_.find("4 runs, 4 to run with 2 workers"), std::string::npos) << err_;
+  const auto table = readTable(dir_ / "out" / "sweep.tsv");
+  ASSERT_EQ(table.size(), 5u) << "a header and one row per run and stage (one stage each)";
+  const auto& header = table[0];
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << "no column " << name;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  std::set<std::string> combinations;
+  for (std::size_t r = 1; r < table.size(); ++r) {
+    ASSERT_EQ(table[r].size(), header.size()) << "row " << r;
+    EXPECT_EQ(table[r][column("status")], "done");
+    EXPECT_EQ(table[r][column("particles")], "32");
+    combinations.insert(table[r][column("area_fraction")] + "/" + table[r][column("friction")]);
+    // The row is the run's summary.
+    const fs::path summary = dir_ / "out" / "runs" / table[r][column("name")] / "summary.json";
+    const shearjam::io::JsonValue s = shearjam::io::parseJson(readFile(summary)).at("stages")[0];
+    EXPECT_EQ(std::stod(table[r][column("strain")]), std::stod(shearjam::io::formatReal(s.at("strain").asNumber(), 10)));
+    EXPECT_EQ(table[r][column("jammed")], s.at("jammed").asBoolean() ? "1" : "0");
+    EXPECT_FALSE(table[r][column("Z_time_average")].empty());
+  }
+  EXPECT_EQ(combinations, (std::set<std::string>{"0.78/inf", "0.78/0.5", "0.82/inf", "0.82/0.5"}));
+
+  // Again: nothing to run, results untouched.
+  const fs::path one = dir_ / "out" / "runs" / table[1][column("name")];
+  const std::string before = readFile(one / "summary.json");
+  ASSERT_EQ(shearjam("sweep '" + smoke + "' --out out --jobs 2"), 0) << err_;
+  EXPECT_NE(err_.find("4 runs, 0 to run"), std::string::npos) << err_;
+  EXPECT_EQ(readFile(one / "summary.json"), before);
+
+  // A run that never finished is run again, alone, and the table is whole again.
+  fs::remove_all(dir_ / "out" / "runs" / table[2][column("name")]);
+  ASSERT_EQ(shearjam("sweep --aggregate --out out"), 0) << err_;
+  EXPECT_NE(err_.find("3 runs done, 0 failed, 1 missing"), std::string::npos) << err_;
+  ASSERT_EQ(shearjam("sweep '" + smoke + "' --out out --jobs 2"), 0) << err_;
+  EXPECT_NE(err_.find("4 runs, 1 to run"), std::string::npos) << err_;
+  EXPECT_EQ(readTable(dir_ / "out" / "sweep.tsv"), table);
+}
+
+TEST_F(Sweep, BadSweepFilesAreRefused) {
+  std::ofstream(dir_ / "bad.ini") << "[sweep]\nparticles = 16\narea_fraction = 0.7 1.5\n";
+  EXPECT_EQ(shearjam("sweep bad.ini --out out"), 2);
+  for (const char* fragment : {"bad.ini", "[sweep]", "N16_phi1.5", "area_fraction"})
+    EXPECT_NE(err_.find(fragment), std::string::npos) << fragment << " not in: " << err_;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "manifest.tsv"));
+  std::ofstream(dir_ / "typo.ini") << "[sweep]\nseeds = 1 2\n";
+  EXPECT_EQ(shearjam("sweep typo.ini --out out"), 2);
+  EXPECT_NE(err_.find("[sweep] seeds"), std::string::npos) << err_;
+  std::ofstream(dir_ / "nocase.ini") << "[sweep]\ncase = nothere.ini\n";
+  EXPECT_EQ(shearjam("sweep nocase.ini --out out"), 2);
+  EXPECT_NE(err_.find("nothere.ini"), std::string::npos) << err_;
+  std::ofstream(dir_ / "ok.ini") << "[sweep]\nparticles = 16\nset = protocol.stage=1\nset = protocol.max_strain=0.001\n";
+  ASSERT_EQ(shearjam("sweep ok.ini --out out --plan-only"), 0) << err_;
+  EXPECT_EQ(shearjam("sweep --task 1 --out out"), 2);
+  EXPECT_NE(err_.find("the manifest has 1 tasks"), std::string::npos) << err_;
+  EXPECT_EQ(shearjam("sweep ok.ini --out out --jobs 0"), 2);
+}
+
+}  // namespace
