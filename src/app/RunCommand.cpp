@@ -17,10 +17,12 @@
 #include "shearjam/app/RunMetadata.hpp"
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/app/RunSetup.hpp"
+#include "shearjam/app/StageAnalysis.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
 #include "shearjam/io/CaseParser.hpp"
 #include "shearjam/io/ConfigurationFile.hpp"
+#include "shearjam/io/TextFile.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
 
 namespace shearjam::app {
@@ -134,7 +136,9 @@ int runCommand(const std::vector<std::string>& args) {
 
   io::JsonValue run = io::JsonValue::object();
   run.set("case", p.theCase->toIni());
-  run.set("case_source", std::filesystem::absolute(p.theCase->sourceName()).string());
+  // A case file by its absolute path; the embedded default case by its name alone.
+  const std::string source = p.theCase->sourceName();
+  run.set("case_source", std::filesystem::exists(source) ? std::filesystem::absolute(source).string() : source);
   run.set("versions", versionsJson());
   run.set("seed", static_cast<double>(p.theCase->integer("system", "seed")));
   run.set("host", hostName());
@@ -144,6 +148,13 @@ int runCommand(const std::vector<std::string>& args) {
   box.append(setup.scene.ly);
   run.set("box", box);
   run.set("initial_max_overlap", setup.initial.maxOverlap);
+  run.set("initial_state", setup.initial.state);
+  run.set("initial_min_gap", setup.initial.minGap);
+  if (cl.resume) {  // the initial state is the one the interrupted run recorded
+    const io::JsonValue before = io::parseJson(io::readTextFile(dir / "run.json", "run record"), (dir / "run.json").string());
+    for (const char* key : {"initial_max_overlap", "initial_state", "initial_min_gap"})
+      if (const io::JsonValue* v = before.find(key)) run.set(key, *v);
+  }
   if (cl.resume) run.set("resumed_from_time", p.start.time);
   io::writeFileAtomically(dir / "run.json", run.dump(1));
 
@@ -195,7 +206,7 @@ int runCommand(const std::vector<std::string>& args) {
   io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   io::JsonValue summary = io::JsonValue::object();
-  summary.set("stages", stagesJson(result.stages));
+  summary.set("stages", summaryStagesJson(result.stages, dir));  // with the stage analysis
   summary.set("solver", countersJson(result.counters, result.factorizations));
   summary.set("pair_list_builds", result.pairListBuilds);
   summary.set("wall_seconds", wall);
