@@ -16,6 +16,7 @@ find_package(SUNDIALS 6.4 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
 # BlockCholesky orders the particle graph with AMD or with METIS (through CHOLMOD's interface).
@@ -45,8 +46,10 @@ file(GLOB_RECURSE SHEARJAM_LIB_SOURCES CONFIGURE_DEPENDS
 add_library(shearjam_lib STATIC ${SHEARJAM_LIB_SOURCES})
 target_include_directories(shearjam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${KLU_INCLUDE_DIR})
 target_link_libraries(shearjam_lib PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsolklu
-                      ${KLU_LIBRARY} ${CHOLMOD_LIBRARY} ${AMD_LIBRARY} Eigen3::Eigen Boost::program_options)
-target_compile_definitions(shearjam_lib PUBLIC SHEARJAM_VERSION="${SHEARJAM_GIT_DESCRIBE}")
+                      ${KLU_LIBRARY} ${CHOLMOD_LIBRARY} ${AMD_LIBRARY} Eigen3::Eigen Boost::program_options
+                      nlohmann_json::nlohmann_json)
+# JSON_DIAGNOSTICS: a wrong member in a file read back names its JSON path (/finished_stages/0/Z).
+target_compile_definitions(shearjam_lib PUBLIC SHEARJAM_VERSION="${SHEARJAM_GIT_DESCRIBE}" JSON_DIAGNOSTICS=1)
 
 # The command line: everything but main() is a library so the tests can drive it directly.
 file(GLOB SHEARJAM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)

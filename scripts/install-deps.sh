@@ -7,4 +7,4 @@ $SUDO apt-get update
 DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends \
   g++ cmake make git ca-certificates \
   libsundials-dev libsuitesparse-dev libeigen3-dev libboost-program-options-dev \
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev nlohmann-json3-dev

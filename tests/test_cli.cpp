@@ -234,8 +234,8 @@ TEST_F(Cli, CaseFileDocumentationIsUpToDate) {
 // ------------------------------------------------------------------------------------------------
 // generate, run, analyse
 
-void expectMember(const io::JsonValue& object, const std::string& key, const std::string& where) {
-  EXPECT_NE(object.find(key), nullptr) << where << " has no \"" << key << "\"";
+void expectMember(const io::Json& object, const std::string& key, const std::string& where) {
+  EXPECT_TRUE(object.contains(key)) << where << " has no \"" << key << "\"";
 }
 
 std::vector<std::string> hiddenFiles(const fs::path& dir) {
@@ -273,26 +273,26 @@ TEST_F(Cli, GenerateThenRunWritesEveryOutput) {
   }
 
   ASSERT_TRUE(fs::exists(run / "run.json"));
-  const io::JsonValue runJson = io::parseJson(readFile(run / "run.json"), "run.json");
-  EXPECT_EQ(runJson.at("particles").asNumber(), 32);
+  const io::Json runJson = io::parseJson(readFile(run / "run.json"), "run.json");
+  EXPECT_EQ(runJson.at("particles").get<double>(), 32);
 
   // summary.json
   ASSERT_TRUE(fs::exists(run / "summary.json"));
-  const io::JsonValue summary = io::parseJson(readFile(run / "summary.json"), "summary.json");
-  const io::JsonValue& stages = summary.at("stages");
-  ASSERT_TRUE(stages.isArray());
+  const io::Json summary = io::parseJson(readFile(run / "summary.json"), "summary.json");
+  const io::Json& stages = summary.at("stages");
+  ASSERT_TRUE(stages.is_array());
   ASSERT_EQ(stages.size(), 1u);
-  const io::JsonValue& s0 = stages[0];
+  const io::Json& s0 = stages[0];
   for (const char* key : {"stress", "jammed", "strain", "Z", "Z_min", "sigma_xy_over_P", "rattlers", "max_overlap"})
     expectMember(s0, key, "stages[0]");
-  EXPECT_EQ(s0.at("stress").asNumber(), 1);
-  EXPECT_LE(std::abs(s0.at("strain").asNumber()), 0.05 + 1e-9);
-  if (!s0.at("jammed").asBoolean()) {
-    EXPECT_NEAR(s0.at("strain").asNumber(), 0.05, 1e-6);  // the strain limit
+  EXPECT_EQ(s0.at("stress").get<double>(), 1);
+  EXPECT_LE(std::abs(s0.at("strain").get<double>()), 0.05 + 1e-9);
+  if (!s0.at("jammed").get<bool>()) {
+    EXPECT_NEAR(s0.at("strain").get<double>(), 0.05, 1e-6);  // the strain limit
   }
   expectMember(summary.at("solver"), "steps", "solver");
   expectMember(summary.at("solver"), "factorizations", "solver");
-  EXPECT_GT(summary.at("solver").at("steps").asNumber(), 0);
+  EXPECT_GT(summary.at("solver").at("steps").get<double>(), 0);
   expectMember(summary, "wall_seconds", "summary");
   expectMember(summary, "peak_rss_mb", "summary");
 
@@ -327,8 +327,8 @@ TEST_F(Cli, GenerateThenRunWritesEveryOutput) {
   o = shearjam("analyse run");
   EXPECT_EQ(o.status, 0) << o.err;
   ASSERT_TRUE(fs::exists(run / "analysis.json"));
-  const io::JsonValue analysis = io::parseJson(readFile(run / "analysis.json"), "analysis.json");
-  ASSERT_TRUE(analysis.isArray());
+  const io::Json analysis = io::parseJson(readFile(run / "analysis.json"), "analysis.json");
+  ASSERT_TRUE(analysis.is_array());
   EXPECT_EQ(analysis.size(), static_cast<std::size_t>(contacts));
   EXPECT_EQ(hiddenFiles(run), std::vector<std::string>{});
 }
@@ -352,8 +352,8 @@ TEST_F(Cli, SameSeedGivesIdenticalStages) {
   ASSERT_EQ(o.status, 0) << o.err;
   o = shearjam(args + "--out b");
   ASSERT_EQ(o.status, 0) << o.err;
-  const io::JsonValue a = io::parseJson(readFile(path("a") / "summary.json"), "a/summary.json");
-  const io::JsonValue b = io::parseJson(readFile(path("b") / "summary.json"), "b/summary.json");
+  const io::Json a = io::parseJson(readFile(path("a") / "summary.json"), "a/summary.json");
+  const io::Json b = io::parseJson(readFile(path("b") / "summary.json"), "b/summary.json");
   ASSERT_EQ(a.at("stages").size(), 2u);
   EXPECT_TRUE(a.at("stages") == b.at("stages")) << a.at("stages").dump(1) << "\n" << b.at("stages").dump(1);
   EXPECT_EQ(a.at("stages").dump(1), b.at("stages").dump(1));
@@ -439,23 +439,23 @@ TEST_F(Cli, KilledRunResumesToTheSameSummary) {
   ASSERT_TRUE(fs::exists(path("cut") / "checkpoint.json"));
   const Outcome resumed = shearjam("run --quiet --resume cut");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
-  const io::JsonValue a = io::parseJson(readFile(path("whole") / "summary.json")).at("stages");
-  const io::JsonValue b = io::parseJson(readFile(path("cut") / "summary.json")).at("stages");
+  const io::Json a = io::parseJson(readFile(path("whole") / "summary.json")).at("stages");
+  const io::Json b = io::parseJson(readFile(path("cut") / "summary.json")).at("stages");
   ASSERT_EQ(a.size(), 3u);
   ASSERT_EQ(b.size(), a.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
     SCOPED_TRACE("stage " + std::to_string(k));
-    EXPECT_EQ(a[k].at("jammed").asBoolean(), b[k].at("jammed").asBoolean());
+    EXPECT_EQ(a[k].at("jammed").get<bool>(), b[k].at("jammed").get<bool>());
     // Restarting CVODE moves the jamming point within the integration tolerance: measured 1e-3
     // relative on the strain here, and at most one contact in Z.
-    EXPECT_NEAR(b[k].at("strain").asNumber(), a[k].at("strain").asNumber(), 5e-3 * std::abs(a[k].at("strain").asNumber()));
-    EXPECT_NEAR(b[k].at("Z").asNumber(), a[k].at("Z").asNumber(), 2.0 * 2 / 50);
+    EXPECT_NEAR(b[k].at("strain").get<double>(), a[k].at("strain").get<double>(), 5e-3 * std::abs(a[k].at("strain").get<double>()));
+    EXPECT_NEAR(b[k].at("Z").get<double>(), a[k].at("Z").get<double>(), 2.0 * 2 / 50);
   }
   // The first stage ended before the cut: it is carried over exactly.
   EXPECT_EQ(a[0], b[0]);
   // The solver counters are the whole run's: the 1800 steps before the kill are in them.
   const auto steps = [&](const char* dir) {
-    return io::parseJson(readFile(path(dir) / "summary.json")).at("solver").at("steps").asNumber();
+    return io::parseJson(readFile(path(dir) / "summary.json")).at("solver").at("steps").get<double>();
   };
   EXPECT_GT(steps("cut"), 1800);
   EXPECT_NEAR(steps("cut"), steps("whole"), 0.2 * steps("whole"));
@@ -469,12 +469,12 @@ TEST_F(Cli, NumericalFailureWritesDiagnosticAndLastGoodState) {
                              "--set integrator.max_steps=40 --out out");
   EXPECT_EQ(o.status, 3) << o.err;
   EXPECT_NE(o.err.find("integrator.max_steps"), std::string::npos) << o.err;
-  const io::JsonValue f = io::parseJson(readFile(path("out") / "failure.json"));
-  EXPECT_NE(f.at("error").asString().find("step budget"), std::string::npos);
-  EXPECT_GT(f.at("time").asNumber(), 0);
-  EXPECT_EQ(f.at("stage").asNumber(), 0);
-  EXPECT_TRUE(f.find("strain") && f.find("worst_particle"));
-  EXPECT_TRUE(f.at("finished_stages").isArray());
+  const io::Json f = io::parseJson(readFile(path("out") / "failure.json"));
+  EXPECT_NE(f.at("error").get<std::string>().find("step budget"), std::string::npos);
+  EXPECT_GT(f.at("time").get<double>(), 0);
+  EXPECT_EQ(f.at("stage").get<double>(), 0);
+  EXPECT_TRUE(f.contains("strain") && f.contains("worst_particle"));
+  EXPECT_TRUE(f.at("finished_stages").is_array());
   EXPECT_TRUE(fs::exists(path("out") / "checkpoint.json"));
   EXPECT_TRUE(fs::exists(path("out") / "last_good.conf"));
   EXPECT_TRUE(fs::exists(path("out") / "timeseries.tsv"));

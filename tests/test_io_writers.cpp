@@ -152,87 +152,57 @@ TEST(IoNumberText, RoundTripsAndRejectsGarbage) {
   EXPECT_FALSE(parseInteger("4.2").has_value());
 }
 
-TEST(Json, DumpAndParseRoundTrip) {
-  JsonValue root = JsonValue::object();
-  root.set("name", "run");
-  root.set("phi", 0.1);
-  root.set("third", 1.0 / 3.0);
-  root.set("count", 42);
-  root.set("big", 1e300);
-  root.set("flag", true);
-  root.set("nothing", nullptr);
-  JsonValue& list = root.set("list", JsonValue::array());
-  list.append(1);
-  list.append("two");
-  list.append(JsonValue::array());
-  list.append(JsonValue::object());
-  for (int indent : {-1, 0, 2}) {
-    const JsonValue back = parseJson(root.dump(indent));
-    EXPECT_TRUE(back == root) << root.dump(indent);
-    EXPECT_EQ(back.at("third").asNumber(), 1.0 / 3.0);  // bit-exact
+// The JSON layer is nlohmann-json; these pin down what the outputs rely on: exact doubles,
+// member order, null for non-finite numbers, and bad input worded as InputError with its source.
+TEST(Json, DoublesRoundTripExactlyAndMembersKeepTheirOrder) {
+  Json root = Json::object();
+  root["z"] = 1.0 / 3.0;
+  root["a"] = 0.1;
+  root["big"] = 1e300;
+  root["tiny"] = 4.9406564584124654e-324;
+  root["count"] = 42;
+  for (int indent : {-1, 1}) {
+    const Json back = parseJson(dumpJson(root, indent));
+    EXPECT_EQ(back, root);
+    EXPECT_EQ(back.at("z").get<double>(), 1.0 / 3.0);  // bit-exact
+    EXPECT_EQ(back.at("tiny").get<double>(), 4.9406564584124654e-324);
   }
-  EXPECT_EQ(root.dump(), R"({"name":"run","phi":0.10000000000000001,"third":0.33333333333333331,"count":42,)"
-                         R"("big":1.0000000000000001e+300,"flag":true,"nothing":null,"list":[1,"two",[],{}]})");
+  EXPECT_EQ(dumpJson(root), R"({"z":0.3333333333333333,"a":0.1,"big":1e+300,"tiny":5e-324,"count":42})");
 }
 
-TEST(Json, KeepsInsertionOrderAndReplacesInPlace) {
-  JsonValue o = JsonValue::object();
-  o.set("z", 1);
-  o.set("a", 2);
-  o.set("z", 3);
-  EXPECT_EQ(o.dump(), R"({"z":3,"a":2})");
-  EXPECT_EQ(o.keyAt(1), "a");
+TEST(Json, NonFiniteNumbersBecomeNullAndInvalidUtf8IsReplaced) {
+  Json a = Json::array({std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()});
+  EXPECT_EQ(dumpJson(a), "[null,null]");
+  EXPECT_EQ(dumpJson(Json(std::string("a\xff") + "b")), "\"a\xEF\xBF\xBD" "b\"");
 }
 
-TEST(Json, PrettyPrintsNestedObjects) {
-  JsonValue root = JsonValue::object();
-  JsonValue& inner = root.set("inner", JsonValue::object());
-  inner.set("x", 1);
-  inner.set("deeper", JsonValue::object()).set("y", JsonValue::array()).append(false);
-  EXPECT_EQ(root.dump(2), "{\n  \"inner\": {\n    \"x\": 1,\n    \"deeper\": {\n      \"y\": [\n        false\n"
-                          "      ]\n    }\n  }\n}");
-  const JsonValue back = parseJson(root.dump(2));
-  EXPECT_FALSE(back.at("inner").at("deeper").at("y")[0].asBoolean());
-  EXPECT_EQ(back.at("inner").at("x").asNumber(), 1.0);
-}
-
-TEST(Json, EscapesStrings) {
-  const std::string tricky = std::string("quote\" backslash\\ newline\n tab\t bell\a nul") + '\0' + " é/";
-  const JsonValue value(tricky);
-  const std::string text = value.dump();
-  EXPECT_EQ(text, "\"quote\\\" backslash\\\\ newline\\n tab\\t bell\\u0007 nul\\u0000 é/\"");
-  EXPECT_EQ(parseJson(text).asString(), tricky);
-  EXPECT_EQ(parseJson(R"("\u00e9\ud83d\ude00\/")").asString(), "é😀/");
-}
-
-TEST(Json, NonFiniteNumbersBecomeNull) {
-  JsonValue a = JsonValue::array();
-  a.append(std::numeric_limits<double>::quiet_NaN());
-  a.append(std::numeric_limits<double>::infinity());
-  EXPECT_EQ(a.dump(), "[null,null]");
-}
-
-TEST(Json, ParseErrorsAreInputErrorsWithPosition) {
+TEST(Json, SyntaxErrorsAreInputErrorsNamingTheSourceAndPosition) {
   try {
     parseJson("{\n  \"a\": [1, 2,, 3]\n}", "summary.json");
     FAIL() << "expected InputError";
   } catch (const shearjam::InputError& e) {
-    EXPECT_CONTAINS(e.what(), "summary.json: line 2, column 14: expected a JSON value, found ','");
+    EXPECT_CONTAINS(e.what(), "summary.json: not valid JSON");
+    EXPECT_CONTAINS(e.what(), "line 2, column 14");
   }
   for (const char* bad : {"", "[1,]", "{\"a\" 1}", "01", "1.", "+1", "\"unterminated", "tru", "[1] 2", "\"\\x\"",
                           "{'a':1}", "nan"})
     EXPECT_THROW(parseJson(bad), shearjam::InputError) << bad;
-  EXPECT_THROW(parseJson(std::string(1000, '[') + std::string(1000, ']')), shearjam::InputError);
+  // Deep nesting is read without recursion: no stack overflow on hostile input.
+  EXPECT_NO_THROW(parseJson(std::string(100000, '[') + std::string(100000, ']')));
 }
 
-TEST(Json, WrongKindAccessIsInputErrorBuildingIsLogicError) {
-  const JsonValue v = parseJson(R"({"a": "text"})");
-  EXPECT_THROW(v.at("a").asNumber(), shearjam::InputError);
-  EXPECT_THROW(v.at("missing"), shearjam::InputError);
-  EXPECT_EQ(v.find("missing"), nullptr);
-  JsonValue number(3);
-  EXPECT_THROW(number.append(1), std::logic_error);
-  EXPECT_THROW(number.set("k", 1), std::logic_error);
+TEST(Json, MissingOrMistypedMembersAreInputErrorsWithTheirPath) {
+  const Json v = parseJson(R"({"stages": [{"Z": "text"}]})");
+  try {
+    readJsonFields("checkpoint.json", [&] { return v.at("stages").at(0).at("Z").get<double>(); });
+    FAIL() << "expected InputError";
+  } catch (const shearjam::InputError& e) {
+    EXPECT_CONTAINS(e.what(), "checkpoint.json: ");
+    EXPECT_CONTAINS(e.what(), "/stages/0/Z");
+    EXPECT_CONTAINS(e.what(), "number");
+  }
+  EXPECT_THROW(readJsonFields("x", [&] { return v.at("missing").get<int>(); }), shearjam::InputError);
+  EXPECT_THROW(readJsonFields("x", [&] { return v.at("stages").at(3); }), shearjam::InputError);
 }
 
 TEST(Tsv, HeaderIsTabSeparatedNamesWithoutHash) {

@@ -2,8 +2,7 @@
 // lists): non-rattler contact numbers and stressed-contact orientation histograms.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <utility>
 
 #include "shearjam/analysis/Rattlers.hpp"
 #include "shearjam/app/CaseSchema.hpp"
@@ -27,12 +26,11 @@ int analyseCommand(const std::vector<std::string>& args) {
   const std::filesystem::path dir = cl.positional[0];
   const std::filesystem::path runJson = dir / "run.json";
   if (!std::filesystem::exists(runJson)) throw InputError(dir.string() + ": not a shearjam run (no run.json)");
-  std::ifstream in(runJson);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const io::JsonValue run = io::parseJson(ss.str(), runJson.string());
-  const int particles = static_cast<int>(run.at("particles").asNumber());
-  const io::Case c = io::parseCaseText(run.at("case").asString(), runJson.string(), caseSchema());
+  const io::Json run = io::readJsonFile(runJson, "run record");
+  const auto [particles, caseText] = io::readJsonFields(runJson.string(), [&] {
+    return std::pair{run.at("particles").get<int>(), run.at("case").get<std::string>()};
+  });
+  const io::Case c = io::parseCaseText(caseText, runJson.string(), caseSchema());
   const bool frictional = c.offOrRealOrInfinity("effects", "friction").has_value();
   if (!std::filesystem::is_directory(dir / "snapshots"))
     throw InputError(dir.string() + ": the run has no snapshots/ folder to analyse");
@@ -41,22 +39,22 @@ int analyseCommand(const std::vector<std::string>& args) {
     if (e.path().string().size() > 13 && e.path().string().rfind(".contacts.tsv") == e.path().string().size() - 13)
       files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  io::JsonValue out = io::JsonValue::array();
+  io::Json out = io::Json::array();
   for (const auto& f : files) {
     const io::TsvData t = io::readTsv(f);
     std::vector<PairIndex> contacts;
     const auto ci = t.column("i"), cj = t.column("j");
     for (std::size_t k = 0; k < ci.size(); ++k) contacts.push_back({static_cast<int>(ci[k]), static_cast<int>(cj[k])});
     const ContactCount count = countContacts(particles, contacts, rattlerThreshold(frictional));
-    io::JsonValue s = io::JsonValue::object();
-    s.set("snapshot", f.filename().string());
-    s.set("contacts", static_cast<double>(contacts.size()));
-    s.set("Z", count.Z);
-    s.set("rattlers", count.rattlers);
-    out.append(s);
+    io::Json s = io::Json::object();
+    s["snapshot"] = f.filename().string();
+    s["contacts"] = contacts.size();
+    s["Z"] = count.Z;
+    s["rattlers"] = count.rattlers;
+    out.push_back(std::move(s));
     std::printf("%s\tZ %.4f\trattlers %d\n", f.filename().c_str(), count.Z, count.rattlers);
   }
-  io::writeFileAtomically(dir / "analysis.json", out.dump(1));
+  io::writeFileAtomically(dir / "analysis.json", io::dumpJson(out, 1));
   return 0;
 }
 

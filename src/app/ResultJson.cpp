@@ -22,36 +22,36 @@ StageEnd endFromName(const std::string& name) {
 
 }  // namespace
 
-io::JsonValue stageResultJson(const StageResult& r) {
-  io::JsonValue s = io::JsonValue::object();
-  s.set("stress", r.stress);
-  s.set("jammed", r.jammed());
-  s.set("end", endName(r.end));
-  s.set("strain", r.strain);
-  s.set("time", r.time);
-  s.set("duration", r.duration);
-  s.set("Z", r.Z);
-  s.set("Z_min", r.Zmin);
-  s.set("sigma_xy_over_P", r.sigmaXYoverP);
-  s.set("rattlers", r.rattlers);
-  s.set("max_overlap", r.maxOverlap);
-  s.set("steps", r.steps);
+io::Json stageResultJson(const StageResult& r) {
+  io::Json s = io::Json::object();
+  s["stress"] = r.stress;
+  s["jammed"] = r.jammed();
+  s["end"] = endName(r.end);
+  s["strain"] = r.strain;
+  s["time"] = r.time;
+  s["duration"] = r.duration;
+  s["Z"] = r.Z;
+  s["Z_min"] = r.Zmin;
+  s["sigma_xy_over_P"] = r.sigmaXYoverP;
+  s["rattlers"] = r.rattlers;
+  s["max_overlap"] = r.maxOverlap;
+  s["steps"] = r.steps;
   return s;
 }
 
-StageResult stageResultFromJson(const io::JsonValue& s) {
+StageResult stageResultFromJson(const io::Json& s) {
   StageResult r;
-  r.stress = s.at("stress").asNumber();
-  r.end = endFromName(s.at("end").asString());
-  r.strain = s.at("strain").asNumber();
-  r.time = s.at("time").asNumber();
-  r.duration = s.at("duration").asNumber();
-  r.Z = s.at("Z").asNumber();
-  r.Zmin = s.at("Z_min").asNumber();
-  r.sigmaXYoverP = s.at("sigma_xy_over_P").asNumber();
-  r.rattlers = static_cast<int>(s.at("rattlers").asNumber());
-  r.maxOverlap = s.at("max_overlap").asNumber();
-  r.steps = static_cast<long>(s.at("steps").asNumber());
+  r.stress = s.at("stress").get<double>();
+  r.end = endFromName(s.at("end").get<std::string>());
+  r.strain = s.at("strain").get<double>();
+  r.time = s.at("time").get<double>();
+  r.duration = s.at("duration").get<double>();
+  r.Z = s.at("Z").get<double>();
+  r.Zmin = s.at("Z_min").get<double>();
+  r.sigmaXYoverP = s.at("sigma_xy_over_P").get<double>();
+  r.rattlers = s.at("rattlers").get<int>();
+  r.maxOverlap = s.at("max_overlap").get<double>();
+  r.steps = s.at("steps").get<long>();
   return r;
 }
 
@@ -77,17 +77,17 @@ constexpr CounterField kCounterFields[] = {
 
 }  // namespace
 
-integrate::SolverCounters countersFromJson(const io::JsonValue& s) {
+integrate::SolverCounters countersFromJson(const io::Json& s) {
   integrate::SolverCounters c;
-  for (const CounterField& f : kCounterFields) c.*f.member = static_cast<long>(s.at(f.key).asNumber());
+  for (const CounterField& f : kCounterFields) c.*f.member = s.at(f.key).get<long>();
   return c;
 }
 
-io::JsonValue countersJson(const integrate::SolverCounters& c, long factorizations) {
-  io::JsonValue s = io::JsonValue::object();
+io::Json countersJson(const integrate::SolverCounters& c, long factorizations) {
+  io::Json s = io::Json::object();
   for (const CounterField& f : kCounterFields) {
-    s.set(f.key, c.*f.member);
-    if (f.member == &integrate::SolverCounters::linear_setups) s.set("factorizations", factorizations);
+    s[f.key] = c.*f.member;
+    if (f.member == &integrate::SolverCounters::linear_setups) s["factorizations"] = factorizations;
   }
   return s;
 }

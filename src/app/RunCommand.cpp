@@ -4,9 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "shearjam/app/CaseSchema.hpp"
 #include "shearjam/app/Checkpoint.hpp"
@@ -33,9 +31,9 @@ const char* const kRunHelp =
     "--resume continues an interrupted run from DIR/checkpoint.json.\n"
     "(--abort-after-steps N: for tests, exit like a killed process after N steps.)\n";
 
-io::JsonValue stagesJson(const std::vector<StageResult>& stages) {
-  io::JsonValue a = io::JsonValue::array();
-  for (const StageResult& r : stages) a.append(stageResultJson(r));
+io::Json stagesJson(const std::vector<StageResult>& stages) {
+  io::Json a = io::Json::array();
+  for (const StageResult& r : stages) a.push_back(stageResultJson(r));
   return a;
 }
 
@@ -79,13 +77,12 @@ PreparedRun prepareFresh(const CommandLine& cl, const std::filesystem::path& dir
 
 PreparedRun prepareResume(const std::filesystem::path& dir) {
   PreparedRun p;
-  std::ifstream in(dir / "run.json");
-  if (!in) throw InputError((dir / "run.json").string() + ": not a shearjam run folder (no run.json)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const io::JsonValue run = io::parseJson(ss.str(), (dir / "run.json").string());
-  p.theCase = std::make_unique<io::Case>(
-      io::parseCaseText(run.at("case").asString(), (dir / "run.json").string(), caseSchema()));
+  if (!std::filesystem::exists(dir / "run.json"))
+    throw InputError((dir / "run.json").string() + ": not a shearjam run folder (no run.json)");
+  const io::Json run = io::readJsonFile(dir / "run.json", "run record");
+  const std::string caseText =
+      io::readJsonFields((dir / "run.json").string(), [&] { return run.at("case").get<std::string>(); });
+  p.theCase = std::make_unique<io::Case>(io::parseCaseText(caseText, (dir / "run.json").string(), caseSchema()));
   p.setup = setupFromCase(*p.theCase);
   const io::ConfigurationData initial = io::readConfiguration(dir / "initial.conf");
   p.setup.scene.lx = initial.Lx;
@@ -132,20 +129,17 @@ int runCommand(const std::vector<std::string>& args) {
   StressControlledModel& model = *p.model;
   if (setup.positionTolerance > 0) model.tolerances().position = model.tolerances().angle = setup.positionTolerance;
 
-  io::JsonValue run = io::JsonValue::object();
-  run.set("case", p.theCase->toIni());
-  run.set("case_source", std::filesystem::absolute(p.theCase->sourceName()).string());
-  run.set("versions", versionsJson());
-  run.set("seed", static_cast<double>(p.theCase->integer("system", "seed")));
-  run.set("host", hostName());
-  run.set("particles", static_cast<double>(setup.scene.radius.size()));
-  io::JsonValue box = io::JsonValue::array();
-  box.append(setup.scene.lx);
-  box.append(setup.scene.ly);
-  run.set("box", box);
-  run.set("initial_max_overlap", setup.initial.maxOverlap);
-  if (cl.resume) run.set("resumed_from_time", p.start.time);
-  io::writeFileAtomically(dir / "run.json", run.dump(1));
+  io::Json run = io::Json::object();
+  run["case"] = p.theCase->toIni();
+  run["case_source"] = std::filesystem::absolute(p.theCase->sourceName()).string();
+  run["versions"] = versionsJson();
+  run["seed"] = p.theCase->integer("system", "seed");
+  run["host"] = hostName();
+  run["particles"] = setup.scene.radius.size();
+  run["box"] = io::Json::array({setup.scene.lx, setup.scene.ly});
+  run["initial_max_overlap"] = setup.initial.maxOverlap;
+  if (cl.resume) run["resumed_from_time"] = p.start.time;
+  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
 
   ShearProtocol protocol(model, setup.integrator, setup.plan);
   RunRecorder recorder(dir, model, setup.output.snapshotStrain);
@@ -163,11 +157,11 @@ int runCommand(const std::vector<std::string>& args) {
   } catch (const NumericalError& e) {    const ProtocolPosition& at = protocol.position();
     recorder.flush();
     io::writeConfiguration(dir / "last_good.conf", configurationOf(model, at.state));
-    io::JsonValue f = io::JsonValue::object();
-    f.set("error", e.what());
-    f.set("time", at.time);
-    f.set("strain", at.state[model.layout().strain()]);
-    f.set("stage", at.stage);
+    io::Json f = io::Json::object();
+    f["error"] = e.what();
+    f["time"] = at.time;
+    f["strain"] = at.state[model.layout().strain()];
+    f["stage"] = at.stage;
     const Evaluation& ev = model.evaluate(at.state.data());
     Real worst = 0;
     Index worstParticle = 0;
@@ -178,13 +172,13 @@ int runCommand(const std::vector<std::string>& args) {
         worstParticle = i;
       }
     }
-    f.set("worst_particle", static_cast<double>(worstParticle));
-    f.set("worst_particle_speed", worst);
-    f.set("last_good_configuration", "last_good.conf");
+    f["worst_particle"] = worstParticle;
+    f["worst_particle_speed"] = worst;
+    f["last_good_configuration"] = "last_good.conf";
     // The stages finished before the failure are results: keep them (and a checkpoint to resume).
-    f.set("finished_stages", stagesJson(protocol.finishedStages()));
+    f["finished_stages"] = stagesJson(protocol.finishedStages());
     checkpoints.write();
-    io::writeFileAtomically(dir / "failure.json", f.dump(1));
+    io::writeFileAtomically(dir / "failure.json", io::dumpJson(f, 1));
     std::fprintf(stderr, "shearjam: numerical failure in stage %d at t = %g, strain %g: %s\n"
                          "  diagnostic in %s, last good state in %s\n",
                  at.stage, at.time, at.state[model.layout().strain()], e.what(), (dir / "failure.json").c_str(),
@@ -194,16 +188,16 @@ int runCommand(const std::vector<std::string>& args) {
   checkpoints.write();
   io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  io::JsonValue summary = io::JsonValue::object();
-  summary.set("stages", stagesJson(result.stages));
-  summary.set("solver", countersJson(result.counters, result.factorizations));
-  summary.set("pair_list_builds", result.pairListBuilds);
-  summary.set("wall_seconds", wall);
-  summary.set("peak_rss_mb", peakRssMegabytes());
-  io::writeFileAtomically(dir / "summary.json", summary.dump(1));
-  run.set("wall_seconds", wall);
-  run.set("solver", countersJson(result.counters, result.factorizations));
-  io::writeFileAtomically(dir / "run.json", run.dump(1));
+  io::Json summary = io::Json::object();
+  summary["stages"] = stagesJson(result.stages);
+  summary["solver"] = countersJson(result.counters, result.factorizations);
+  summary["pair_list_builds"] = result.pairListBuilds;
+  summary["wall_seconds"] = wall;
+  summary["peak_rss_mb"] = peakRssMegabytes();
+  io::writeFileAtomically(dir / "summary.json", io::dumpJson(summary, 1));
+  run["wall_seconds"] = wall;
+  run["solver"] = countersJson(result.counters, result.factorizations);
+  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
   if (!cl.quiet) std::fprintf(stderr, "results in %s (summary.json, timeseries.tsv, snapshots/)\n", dir.c_str());
   return 0;
 }

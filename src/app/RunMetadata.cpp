@@ -10,16 +10,18 @@
 
 namespace shearjam::app {
 
-io::JsonValue versionsJson() {
-  io::JsonValue v = io::JsonValue::object();
-  v.set("shearjam", SHEARJAM_VERSION);
-  v.set("sundials", SUNDIALS_VERSION);
-  v.set("suitesparse", std::to_string(SUITESPARSE_MAIN_VERSION) + "." + std::to_string(SUITESPARSE_SUB_VERSION) +
-                           "." + std::to_string(SUITESPARSE_SUBSUB_VERSION));
-  v.set("eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                     std::to_string(EIGEN_MINOR_VERSION));
-  v.set("boost", std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + "." +
-                     std::to_string(BOOST_VERSION % 100));
+io::Json versionsJson() {
+  io::Json v = io::Json::object();
+  v["shearjam"] = SHEARJAM_VERSION;
+  v["sundials"] = SUNDIALS_VERSION;
+  v["suitesparse"] = std::to_string(SUITESPARSE_MAIN_VERSION) + "." + std::to_string(SUITESPARSE_SUB_VERSION) +
+                           "." + std::to_string(SUITESPARSE_SUBSUB_VERSION);
+  v["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                     std::to_string(EIGEN_MINOR_VERSION);
+  v["boost"] = std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + "." +
+                     std::to_string(BOOST_VERSION % 100);
+  v["nlohmann_json"] = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) +
+                       "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   return v;
 }
 

@@ -18,7 +18,7 @@ struct Checkpoint {
   std::vector<StageResult> finished;
 };
 
-io::JsonValue checkpointJson(const ShearProtocol& protocol, const StressControlledModel& model);
+io::Json checkpointJson(const ShearProtocol& protocol, const StressControlledModel& model);
 Checkpoint readCheckpoint(const std::filesystem::path& file);
 
 // Writes checkpoints while the protocol runs.

@@ -6,10 +6,11 @@
 
 namespace shearjam::app {
 
-io::JsonValue stageResultJson(const StageResult& r);
-StageResult stageResultFromJson(const io::JsonValue& s);
-io::JsonValue countersJson(const integrate::SolverCounters& c, long factorizations);
+io::Json stageResultJson(const StageResult& r);
+// nlohmann's exceptions for a missing member or one of the wrong type (see io::readJsonFields).
+StageResult stageResultFromJson(const io::Json& s);
+io::Json countersJson(const integrate::SolverCounters& c, long factorizations);
 // The counters written by countersJson (its "factorizations" is read by the caller).
-integrate::SolverCounters countersFromJson(const io::JsonValue& s);
+integrate::SolverCounters countersFromJson(const io::Json& s);
 
 }  // namespace shearjam::app

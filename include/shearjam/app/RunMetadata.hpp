@@ -5,7 +5,7 @@
 
 namespace shearjam::app {
 
-io::JsonValue versionsJson();
+io::Json versionsJson();
 std::string hostName();
 double peakRssMegabytes();
 

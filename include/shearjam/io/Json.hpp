@@ -1,73 +1,44 @@
 #pragma once
-// A minimal JSON value, enough to write summaries and checkpoints and to read back what dump()
-// wrote (analyse, --resume). Objects keep insertion order so outputs are stable and diffable.
-#include <concepts>
-#include <cstddef>
+// JSON through nlohmann-json. ordered_json keeps members in insertion order, so that summaries and
+// checkpoints are stable and diffable; doubles are written in their shortest exact form (a
+// write/read round trip is bit-exact) and non-finite numbers as null.
+//
+// Files read back from disk (run.json, checkpoint.json, summary.json) are bad input when they are
+// not what we wrote: every failure, of the syntax or of a member's presence or type, is turned
+// into a shearjam::InputError naming the file (and, for members, their JSON path).
+#include <filesystem>
 #include <string>
 #include <string_view>
-#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "shearjam/core/Errors.hpp"
 
 namespace shearjam::io {
 
-class JsonValue {
- public:
-  enum class Kind { Null, Boolean, Number, String, Array, Object };
+using Json = nlohmann::ordered_json;
 
-  JsonValue() = default;  // null
-  JsonValue(std::nullptr_t) {}
-  JsonValue(bool value) : kind_(Kind::Boolean), boolean_(value) {}
-  template <class T>
-    requires(std::integral<T> || std::floating_point<T>) && (!std::same_as<T, bool>)
-  JsonValue(T value) : kind_(Kind::Number), number_(static_cast<double>(value)) {}
-  JsonValue(const char* value) : kind_(Kind::String), string_(value) {}
-  JsonValue(std::string_view value) : kind_(Kind::String), string_(value) {}
-  JsonValue(std::string value) : kind_(Kind::String), string_(std::move(value)) {}
+// One JSON text; a syntax error names `sourceName`, the line and the column.
+Json parseJson(std::string_view text, std::string_view sourceName = "JSON");
+// A whole file (InputError when it is missing or unreadable, naming `what`).
+Json readJsonFile(const std::filesystem::path& path, std::string_view what);
 
-  static JsonValue array();
-  static JsonValue object();
+// indent < 0: one line. Invalid UTF-8 in strings is replaced (U+FFFD) rather than refused: an
+// output is never lost to a stray byte of a user's text.
+std::string dumpJson(const Json& value, int indent = -1);
 
-  Kind kind() const { return kind_; }
-  bool isNull() const { return kind_ == Kind::Null; }
-  bool isBoolean() const { return kind_ == Kind::Boolean; }
-  bool isNumber() const { return kind_ == Kind::Number; }
-  bool isString() const { return kind_ == Kind::String; }
-  bool isArray() const { return kind_ == Kind::Array; }
-  bool isObject() const { return kind_ == Kind::Object; }
+// nlohmann's message without its "[json.exception.type_error.302] " prefix.
+std::string jsonMessage(const nlohmann::json::exception& e);
 
-  // Reading. A value of another kind, a missing key or an index out of range is bad input
-  // (shearjam::InputError), since these are used on files read back from disk.
-  bool asBoolean() const;
-  double asNumber() const;
-  const std::string& asString() const;
-  std::size_t size() const;                              // array or object
-  const JsonValue& operator[](std::size_t index) const;  // array element or object member value
-  const std::string& keyAt(std::size_t index) const;     // object member name
-  const JsonValue* find(std::string_view key) const;     // object; nullptr when absent
-  const JsonValue& at(std::string_view key) const;       // object
-
-  // Building (std::logic_error on a value of the wrong kind).
-  JsonValue& append(JsonValue value);                   // array; returns the new element
-  JsonValue& set(std::string_view key, JsonValue value);  // object; replaces an existing key in place
-
-  // indent < 0: one line; indent >= 0: one member per line, nested by `indent` spaces. Numbers
-  // are printed with 17 significant digits (exact round trip); NaN and infinities become null.
-  std::string dump(int indent = -1) const;
-
-  friend bool operator==(const JsonValue& a, const JsonValue& b);
-
- private:
-  void dumpTo(std::string& out, int indent, int depth) const;
-
-  Kind kind_ = Kind::Null;
-  bool boolean_ = false;
-  double number_ = 0;
-  std::string string_;
-  std::vector<JsonValue> items_;   // array elements, or object member values
-  std::vector<std::string> keys_;  // object member names, parallel to items_
-};
-
-// Parses one JSON text (RFC 8259; surrounding blanks allowed). Errors are shearjam::InputError
-// naming `sourceName`, the line and the column.
-JsonValue parseJson(std::string_view text, std::string_view sourceName = "JSON");
+// Runs `read` (which takes members out of a parsed document with at()/get<>()) and turns a missing
+// member or a member of the wrong type into an InputError naming `sourceName`.
+template <class F>
+decltype(auto) readJsonFields(std::string_view sourceName, F&& read) {
+  try {
+    return read();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(std::string(sourceName) + ": " + jsonMessage(e));
+  }
+}
 
 }  // namespace shearjam::io
