@@ -25,91 +25,12 @@
 #include "shearjam/io/ConfigurationFile.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/io/TsvTable.hpp"
+#include "CliHarness.hpp"
 
 namespace shearjam {
 namespace {
 
-namespace fs = std::filesystem;
-
-// The source tree: SHEARJAM_REFERENCE_DIR is <source>/tests/data.
-fs::path sourceDir() { return fs::path(SHEARJAM_REFERENCE_DIR).parent_path().parent_path(); }
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-// Single quotes for the shell.
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Outcome {
-  int status = -1;  // the exit status; -1 if the process did not exit normally
-  std::string out, err;
-};
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("shearjam_cli_" + std::string(info->name()) + "_" +
-                                        std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    if (!HasFailure()) fs::remove_all(dir_, ignored);  // kept for inspection after a failure
-  }
-
-  // Runs `shearjam ARGS` in the test's directory with stdout and stderr captured to files.
-  Outcome shearjam(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = "cd " + quoted(dir_.string()) + " && " + quoted(SHEARJAM_BINARY) + " " + args +
-                                " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-    const int raw = std::system(command.c_str());
-    Outcome o;
-    o.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    o.out = readFile(out);
-    o.err = readFile(err);
-    fs::remove(out);
-    fs::remove(err);
-    return o;
-  }
-
-  fs::path path(const std::string& name) const { return dir_ / name; }
-
-  // A bad input: exit status 2, every expected fragment in the message, and no work done (the
-  // output folder not created, or at least left empty; no run.json in any case).
-  void expectRefused(const std::string& args, const std::vector<std::string>& fragments) const {
-    SCOPED_TRACE("shearjam " + args);
-    const Outcome o = shearjam(args + " --out out");
-    EXPECT_EQ(o.status, 2) << o.err;
-    for (const std::string& f : fragments) EXPECT_NE(o.err.find(f), std::string::npos) << "no \"" << f << "\" in: " << o.err;
-    EXPECT_NE(o.err.find("error"), std::string::npos) << o.err;
-    EXPECT_FALSE(fs::exists(path("out") / "run.json"));
-    EXPECT_TRUE(!fs::exists(path("out")) || fs::is_empty(path("out"))) << "output written for a bad input";
-  }
-
-  // A case file holding `text`, named by its absolute path (so messages can be matched against it).
-  std::string caseFile(const std::string& text, const std::string& name = "case.ini") const {
-    writeFile(path(name), text);
-    return path(name).string();
-  }
-
-  fs::path dir_;
-};
+using namespace shearjam::testing;
 
 // ------------------------------------------------------------------------------------------------
 // Bad input
@@ -423,42 +344,6 @@ TEST_F(Cli, ShippedCaseFilesRun) {
     EXPECT_EQ(o.status, 0) << o.err;
     EXPECT_TRUE(fs::exists(path(name) / "summary.json"));
   }
-}
-
-
-// A run killed mid-way (here: exiting like a killed process after 1800 steps, in the reversal
-// stage) and resumed from its checkpoint ends with the same summary as an uninterrupted run, up to
-// the integrator restart at the checkpoint (CVODE's history is not part of the checkpoint).
-TEST_F(Cli, KilledRunResumesToTheSameSummary) {
-  // A tight tolerance, so that the restart at the checkpoint perturbs the trajectory little.
-  const std::string common = "run --quiet --set system.particles=64 --set system.area_fraction=0.82 --set integrator.rtol=1e-6";
-  ASSERT_EQ(shearjam(common + " --out whole").status, 0);
-  const Outcome killed = shearjam(common + " --set output.checkpoint_seconds=1e-9 --abort-after-steps 1800 --out cut");
-  ASSERT_EQ(killed.status, 137) << killed.err;
-  ASSERT_FALSE(fs::exists(path("cut") / "summary.json"));
-  ASSERT_TRUE(fs::exists(path("cut") / "checkpoint.json"));
-  const Outcome resumed = shearjam("run --quiet --resume cut");
-  ASSERT_EQ(resumed.status, 0) << resumed.err;
-  const io::Json a = io::parseJson(readFile(path("whole") / "summary.json")).at("stages");
-  const io::Json b = io::parseJson(readFile(path("cut") / "summary.json")).at("stages");
-  ASSERT_EQ(a.size(), 3u);
-  ASSERT_EQ(b.size(), a.size());
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    SCOPED_TRACE("stage " + std::to_string(k));
-    EXPECT_EQ(a[k].at("jammed").get<bool>(), b[k].at("jammed").get<bool>());
-    // Restarting CVODE moves the jamming point within the integration tolerance: measured 1e-3
-    // relative on the strain here, and at most one contact in Z.
-    EXPECT_NEAR(b[k].at("strain").get<double>(), a[k].at("strain").get<double>(), 5e-3 * std::abs(a[k].at("strain").get<double>()));
-    EXPECT_NEAR(b[k].at("Z").get<double>(), a[k].at("Z").get<double>(), 2.0 * 2 / 50);
-  }
-  // The first stage ended before the cut: it is carried over exactly.
-  EXPECT_EQ(a[0], b[0]);
-  // The solver counters are the whole run's: the 1800 steps before the kill are in them.
-  const auto steps = [&](const char* dir) {
-    return io::parseJson(readFile(path(dir) / "summary.json")).at("solver").at("steps").get<double>();
-  };
-  EXPECT_GT(steps("cut"), 1800);
-  EXPECT_NEAR(steps("cut"), steps("whole"), 0.2 * steps("whole"));
 }
 
 

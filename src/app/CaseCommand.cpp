@@ -35,7 +35,8 @@ int generateCommand(const std::vector<std::string>& args) {
   if (!cl.out) throw InputError("generate: --out FILE is required");
   const io::Case c = loadCase(cl);
   RunSetup setup = setupFromCase(c);
-  const InitialConfiguration init = makeInitialConfiguration(c, setup.scene);
+  const InitialConfiguration init = makeInitialConfiguration(c, setup.scene, !cl.caseFile);
+  for (const std::string& w : init.warnings) std::fprintf(stderr, "shearjam: warning: %s\n", w.c_str());
   io::ConfigurationData d;
   d.Lx = setup.scene.lx;
   d.Ly = setup.scene.ly;

@@ -1,89 +1,177 @@
 #include "shearjam/app/Checkpoint.hpp"
 
+#include <cmath>
+
 #include "shearjam/app/ResultJson.hpp"
-
-#include <cstdlib>
-
+#include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/core/Errors.hpp"
-#include "shearjam/io/AtomicFile.hpp"
 
 namespace shearjam::app {
-io::Json checkpointJson(const ShearProtocol& protocol, const StressControlledModel& model) {
-  const ProtocolPosition& p = protocol.position();
+namespace {
+
+constexpr const char* kFormat = "shearjam checkpoint";
+
+[[noreturn]] void refuse(std::string_view source, const std::string& why) {
+  throw InputError(std::string(source) + ": " + why);
+}
+
+double finite(const io::Json& c, const char* key, std::string_view source) {
+  const double v = c.at(key).get<double>();
+  if (!std::isfinite(v)) refuse(source, std::string("\"") + key + "\" is not a finite number");
+  return v;
+}
+
+long count(const io::Json& c, const char* key, std::string_view source) {
+  const long v = c.at(key).get<long>();
+  if (v < 0) refuse(source, std::string("\"") + key + "\" is negative");
+  return v;
+}
+
+}  // namespace
+
+Checkpoint captureCheckpoint(const ShearProtocol& protocol, const StressControlledModel& model,
+                             const RunRecorder& recorder, double wallSeconds, std::string runHash) {
+  Checkpoint k;
+  k.position = protocol.position();
+  k.position.priorCounters = protocol.counters();
+  k.position.priorFactorizations = protocol.factorizations();
+  k.position.priorPairListBuilds = protocol.pairListBuilds();
+  const StateLayout& L = model.layout();
+  k.springs = model.springRecords(k.position.state.data());
+  // Only the particles and the strain: the spring block is re-laid out on restore.
+  const Real strain = k.position.state[L.strain()];
+  k.position.state.resize(3 * L.particles);
+  k.position.state.push_back(strain);
+  k.finished = protocol.finishedStages();
+  k.recorder = recorder.position();
+  k.wallSeconds = wallSeconds;
+  k.runHash = std::move(runHash);
+  return k;
+}
+
+io::Json checkpointJson(const Checkpoint& k) {
+  const ProtocolPosition& p = k.position;
   io::Json c = io::Json::object();
+  c["format"] = kFormat;
+  c["version"] = kCheckpointVersion;
+  c["run_hash"] = k.runHash;
   c["stage"] = p.stage;
   c["time"] = p.time;
   c["stage_start_strain"] = p.stageStartStrain;
   c["stage_start_time"] = p.stageStartTime;
   c["Z_min"] = p.Zmin;
-  const StateLayout& L = model.layout();
-  c["particles"] = std::vector<Real>(p.state.begin(), p.state.begin() + 3 * L.particles);
-  c["strain"] = p.state[L.strain()];
+  c["stage_started"] = p.stageStarted;
+  c["stage_steps"] = p.stageSteps;
+  c["steps"] = p.steps;
+  c["last_sample_strain"] = p.lastSampleStrain;
+  c["steps_since_sample"] = p.stepsSinceSample;
+  c["particles"] = std::vector<Real>(p.state.begin(), p.state.end() - 1);
+  c["strain"] = p.state.back();
   io::Json springs = io::Json::array();
-  for (const auto& r : model.springRecords(p.state.data()))
+  for (const auto& r : k.springs)
     springs.push_back(io::Json::array({r.pair.i, r.pair.j, r.value, r.mode == SpringMode::Slide ? 1 : 0}));
   c["springs"] = std::move(springs);
   io::Json stages = io::Json::array();
-  for (const StageResult& r : protocol.finishedStages()) stages.push_back(stageResultJson(r));
+  for (const StageResult& r : k.finished) stages.push_back(stageResultJson(r));
   c["finished_stages"] = std::move(stages);
-  c["solver"] = countersJson(protocol.counters(), protocol.factorizations());
+  c["solver"] = countersJson(p.priorCounters, p.priorFactorizations);
+  c["pair_list_builds"] = p.priorPairListBuilds;
+  c["wall_seconds"] = k.wallSeconds;
+  c["recorder"] = {{"timeseries_rows", k.recorder.timeseriesRows},
+                   {"snapshots", k.recorder.snapshots},
+                   {"next_snapshot_strain", k.recorder.nextSnapshotStrain}};
   return c;
 }
 
-Checkpoint readCheckpoint(const std::filesystem::path& file) {
-  const io::Json c = io::readJsonFile(file, "checkpoint");
-  return io::readJsonFields(file.string(), [&] {
+Checkpoint checkpointFromJson(const io::Json& c, std::string_view source) {
+  return io::readJsonFields(source, [&] {
+    if (!c.is_object() || !c.contains("format") || c.at("format") != kFormat)
+      refuse(source, "not a shearjam checkpoint (no \"format\": \"shearjam checkpoint\")");
+    const int version = c.at("version").get<int>();
+    if (version != kCheckpointVersion)
+      refuse(source, "checkpoint format version " + std::to_string(version) + ", this shearjam reads version " +
+                         std::to_string(kCheckpointVersion) + " only: rerun the case");
     Checkpoint k;
-    k.position.stage = c.at("stage").get<int>();
-    k.position.time = c.at("time").get<double>();
-    k.position.stageStartStrain = c.at("stage_start_strain").get<double>();
-    k.position.stageStartTime = c.at("stage_start_time").get<double>();
-    k.position.Zmin = c.at("Z_min").get<double>();
-    k.position.state = c.at("particles").get<std::vector<Real>>();
-    k.position.state.push_back(c.at("strain").get<double>());  // the caller re-lays the state out
-    for (const io::Json& s : c.at("springs"))
+    k.runHash = c.at("run_hash").get<std::string>();
+    ProtocolPosition& p = k.position;
+    p.stage = c.at("stage").get<int>();
+    p.time = finite(c, "time", source);
+    p.stageStartStrain = finite(c, "stage_start_strain", source);
+    p.stageStartTime = finite(c, "stage_start_time", source);
+    p.Zmin = finite(c, "Z_min", source);
+    p.stageStarted = c.at("stage_started").get<bool>();
+    p.stageSteps = count(c, "stage_steps", source);
+    p.steps = count(c, "steps", source);
+    p.lastSampleStrain = finite(c, "last_sample_strain", source);
+    p.stepsSinceSample = static_cast<int>(count(c, "steps_since_sample", source));
+    p.state = c.at("particles").get<std::vector<Real>>();
+    p.state.push_back(c.at("strain").get<double>());
+    for (Real v : p.state)
+      if (!std::isfinite(v)) refuse(source, "the state holds a value that is not finite");
+    for (const io::Json& s : c.at("springs")) {
+      const int mode = s.at(3).get<int>();
       k.springs.push_back({{s.at(0).get<int>(), s.at(1).get<int>()},
                            s.at(2).get<double>(),
-                           s.at(3).get<int>() != 0 ? SpringMode::Slide : SpringMode::Stick});
+                           mode != 0 ? SpringMode::Slide : SpringMode::Stick});
+      if (!std::isfinite(k.springs.back().value) || (mode != 0 && mode != 1))
+        refuse(source, "a spring is not [i, j, finite value, 0 or 1]");
+    }
     for (const io::Json& s : c.at("finished_stages")) k.finished.push_back(stageResultFromJson(s));
     const io::Json& solver = c.at("solver");
-    k.position.priorCounters = countersFromJson(solver);
-    k.position.priorFactorizations = solver.at("factorizations").get<long>();
+    p.priorCounters = countersFromJson(solver);
+    p.priorFactorizations = count(solver, "factorizations", source);
+    p.priorPairListBuilds = count(c, "pair_list_builds", source);
+    k.wallSeconds = finite(c, "wall_seconds", source);
+    const io::Json& r = c.at("recorder");
+    k.recorder.timeseriesRows = static_cast<std::size_t>(count(r, "timeseries_rows", source));
+    k.recorder.snapshots = static_cast<int>(count(r, "snapshots", source));
+    k.recorder.nextSnapshotStrain = finite(r, "next_snapshot_strain", source);
     return k;
   });
 }
 
-CheckpointWriter::CheckpointWriter(std::filesystem::path dir, const ShearProtocol& protocol,
-                                   const StressControlledModel& model, const RunRecorder& recorder,
-                                   double intervalSeconds, long abortAfterSteps)
-    : dir_(std::move(dir)),
-      protocol_(protocol),
-      model_(model),
-      recorder_(recorder),
-      interval_(intervalSeconds),
-      abortAfterSteps_(abortAfterSteps),
-      last_(std::chrono::steady_clock::now()) {}
-
-void CheckpointWriter::write() const {
-  recorder_.flush();
-  io::writeFileAtomically(dir_ / "checkpoint.json", io::dumpJson(checkpointJson(protocol_, model_)));
+Checkpoint readCheckpoint(const std::filesystem::path& file) {
+  return checkpointFromJson(io::readJsonFile(file, "checkpoint"), file.string());
 }
 
-void CheckpointWriter::onStep(int, Real, Real, Real, long) {
-  ++steps_;
-  const auto now = std::chrono::steady_clock::now();
-  if (std::chrono::duration<double>(now - last_).count() >= interval_) {
-    write();
-    last_ = now;
+void checkCheckpointFits(const Checkpoint& k, std::string_view source, const std::string& runHash,
+                         std::size_t stages, std::size_t particles) {
+  if (k.runHash != runHash)
+    refuse(source, "belongs to another run: its run hash " + k.runHash + " is not " + runHash +
+                       " of run.json's case and initial.conf");
+  if (k.position.stage < 0 || static_cast<std::size_t>(k.position.stage) > stages)
+    refuse(source, "stage " + std::to_string(k.position.stage) + " is not in [0, " + std::to_string(stages) + "]");
+  if (k.finished.size() != static_cast<std::size_t>(k.position.stage))
+    refuse(source, std::to_string(k.finished.size()) + " finished stages before stage " +
+                       std::to_string(k.position.stage));
+  if (k.position.state.size() != 3 * particles + 1)
+    refuse(source, std::to_string(k.position.state.size() - 1) + " particle values, expected 3 N = " +
+                       std::to_string(3 * particles) + " (x, y, angle of the " + std::to_string(particles) +
+                       " particles of initial.conf)");
+  for (const auto& s : k.springs)
+    if (s.pair.i < 0 || s.pair.j <= s.pair.i || static_cast<std::size_t>(s.pair.j) >= particles)
+      refuse(source, "a spring between particles " + std::to_string(s.pair.i) + " and " + std::to_string(s.pair.j) +
+                         " that are not a pair of the " + std::to_string(particles) + " particles");
+}
+
+ProtocolPosition restoreModel(StressControlledModel& model, const Checkpoint& k) {
+  const std::size_t n = (k.position.state.size() - 1) / 3;
+  std::vector<Vec2> x(n);
+  std::vector<Real> angle(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = {k.position.state[3 * i], k.position.state[3 * i + 1]};
+    angle[i] = k.position.state[3 * i + 2];
   }
-  // For the resume test: die like a killed process, without unwinding or flushing.
-  if (abortAfterSteps_ > 0 && steps_ >= abortAfterSteps_) std::_Exit(137);
+  ProtocolPosition p = k.position;
+  p.state = model.makeState(x, angle, k.position.state.back());
+  model.restoreSprings(k.springs, p.state);
+  return p;
 }
 
 std::vector<ParameterDecl> checkpointParameters() {
-  return {realParameter("output", "checkpoint_seconds", "s", "300", 0, 1e9,
-                        "write a checkpoint every this many seconds (and at the end); shearjam run --resume DIR continues",
-                        true)};
+  return {integerParameter("output", "checkpoint_steps", "1000", 1, 1e15,
+                           "write a checkpoint every this many steps (and at the end), where the integrator also "
+                           "restarts, so that shearjam run --resume DIR continues to the uninterrupted result")};
 }
 
 }  // namespace shearjam::app

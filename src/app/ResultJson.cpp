@@ -10,12 +10,13 @@ const char* endName(StageEnd e) {
     case StageEnd::Jammed: return "jammed";
     case StageEnd::StrainLimit: return "strain_limit";
     case StageEnd::TimeLimit: return "time_limit";
+    case StageEnd::Interrupted: return "interrupted";
   }
   return "?";
 }
 
 StageEnd endFromName(const std::string& name) {
-  for (StageEnd e : {StageEnd::Jammed, StageEnd::StrainLimit, StageEnd::TimeLimit})
+  for (StageEnd e : {StageEnd::Jammed, StageEnd::StrainLimit, StageEnd::TimeLimit, StageEnd::Interrupted})
     if (name == endName(e)) return e;
   throw InputError("unknown stage end '" + name + "'");
 }

@@ -1,10 +1,17 @@
 // shearjam run: validate the case, build the initial configuration, run the stress programme and
-// write run.json, timeseries.tsv, snapshots and summary.json. A numerical failure writes
-// failure.json and the last good configuration, and exits with status 3.
+// write run.json, timeseries.tsv, snapshots and summary.json. What survives which fault is in
+// README "Outputs"; in short:
+//  - the run goes in segments of output.checkpoint_steps steps; after each one it writes a
+//    checkpoint and goes on *from that checkpoint*, through the same code as --resume, so that a
+//    run killed at any moment and resumed gives bitwise the files of one that never stopped;
+//  - SIGINT/SIGTERM stop it after the current step with a summary (exit 130/143);
+//  - a numerical failure writes failure.json and the last good configuration (exit 3).
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "shearjam/app/CaseSchema.hpp"
 #include "shearjam/app/Checkpoint.hpp"
@@ -12,24 +19,32 @@
 #include "shearjam/app/Commands.hpp"
 #include "shearjam/app/ProgressReporter.hpp"
 #include "shearjam/app/ResultJson.hpp"
+#include "shearjam/app/RunFolder.hpp"
 #include "shearjam/app/RunMetadata.hpp"
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/app/RunSetup.hpp"
+#include "shearjam/app/StopSignals.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
 #include "shearjam/io/CaseParser.hpp"
 #include "shearjam/io/ConfigurationFile.hpp"
+#include "shearjam/io/TextFile.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
 
 namespace shearjam::app {
 namespace {
 
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
 const char* const kRunHelp =
-    "usage: shearjam run [CASE.ini] [--set section.key=value ...] [--out DIR] [--quiet]\n"
+    "usage: shearjam run [CASE.ini] [--set section.key=value ...] [--out DIR] [--overwrite] [--quiet]\n"
     "       shearjam run --resume DIR [--quiet]\n"
-    "Runs CASE.ini (or the embedded default case) and writes its results into DIR (default: out);\n"
-    "--resume continues an interrupted run from DIR/checkpoint.json.\n"
-    "(--abort-after-steps N: for tests, exit like a killed process after N steps.)\n";
+    "Runs CASE.ini (or the embedded default case) and writes its results into DIR (default: out).\n"
+    "A folder that holds a run is refused unless --overwrite (which removes that run's files);\n"
+    "--resume continues the run in DIR from DIR/checkpoint.json. Ctrl-C (SIGINT) or SIGTERM stop\n"
+    "the run after the current step with a summary; a second one stops it at once.\n"
+    "(--raise-after-steps N:SIGNAL, for tests: raise SIGNAL (INT, TERM, KILL) after N steps.)\n";
 
 io::Json stagesJson(const std::vector<StageResult>& stages) {
   io::Json a = io::Json::array();
@@ -51,117 +66,166 @@ io::ConfigurationData configurationOf(const StressControlledModel& model, const 
   return d;
 }
 
-
-// A run being prepared: fresh from a case, or resumed from a checkpoint.
+// A run ready to integrate: fresh from a case, or resumed from a checkpoint.
 struct PreparedRun {
   std::unique_ptr<io::Case> theCase;
   RunSetup setup;
-  std::unique_ptr<StressControlledModel> model;
-  ProtocolPosition start;
-  std::vector<StageResult> finished;
+  Checkpoint checkpoint;
   io::TsvTable rows{RunRecorder::timeSeriesColumns()};
+  io::Json run;  // run.json as written
+  bool finished = false;
 };
 
-PreparedRun prepareFresh(const CommandLine& cl, const std::filesystem::path& dir) {
+std::string checkpointText(const Checkpoint& k) { return io::dumpJson(checkpointJson(k)); }
+
+// What a checkpoint's text reads back as: the run goes on from exactly what --resume would see.
+Checkpoint throughText(const std::string& text, const fs::path& file) {
+  return checkpointFromJson(io::parseJson(text, file.string()), file.string());
+}
+
+PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   PreparedRun p;
-  p.theCase = std::make_unique<io::Case>(loadCase(cl));  // every input error is raised here
+  p.theCase = std::make_unique<io::Case>(loadCase(cl));  // every case error is raised here
   p.setup = setupFromCase(*p.theCase);
-  p.setup.initial = makeInitialConfiguration(*p.theCase, p.setup.scene);  // reads a configuration file
-  std::filesystem::create_directories(dir);
-  p.model = std::make_unique<StressControlledModel>(p.setup.scene);
-  p.start.state = p.model->makeState(p.setup.initial.position, p.setup.initial.angle, p.setup.initial.strain);
-  p.start.stageStartStrain = p.setup.initial.strain;
-  io::writeConfiguration(dir / "initial.conf", configurationOf(*p.model, p.start.state));
+  if (!cl.overwrite) refuseFolderWithARun(dir);
+  p.setup.initial = makeInitialConfiguration(*p.theCase, p.setup.scene, !cl.caseFile);
+  const InitialConfiguration& init = p.setup.initial;
+  // Set the model up once here, so that a box too small for the pair list is refused before the
+  // folder is touched.
+  std::unique_ptr<StressControlledModel> model;
+  std::vector<Real> y;
+  explainBoxTooSmall(*p.theCase, [&] {
+    model = std::make_unique<StressControlledModel>(p.setup.scene);
+    y = model->makeState(init.position, init.angle, init.strain);
+  });
+  for (const std::string& w : init.warnings) std::fprintf(stderr, "shearjam: warning: %s\n", w.c_str());
+
+  // The input is accepted: only now the folder is made (or cleared).
+  if (cl.overwrite) clearRunFiles(dir);
+  fs::create_directories(dir);
+  const std::string initialText = io::formatConfiguration(configurationOf(*model, y));
+  io::writeFileAtomically(dir / "initial.conf", initialText);
+  const std::string caseText = p.theCase->toIni();
+  const std::string hash = runHash(caseText, initialText);
+
+  io::Json& run = p.run;
+  run = io::Json::object();
+  run["case"] = caseText;
+  run["case_source"] = cl.caseFile ? fs::absolute(*cl.caseFile).string() : p.theCase->sourceName();
+  run["run_hash"] = hash;
+  run["versions"] = versionsJson();
+  run["host"] = hostName();
+  // What the run used, which with a configuration file is the file's, not the case's.
+  run["particles"] = p.setup.scene.radius.size();
+  run["area_fraction"] = init.areaFraction;
+  run["size_ratio"] = init.sizeRatio;
+  run["box"] = io::Json::array({p.setup.scene.lx, p.setup.scene.ly});
+  run["initial_max_overlap"] = init.maxOverlap;
+  if (init.file.empty())
+    run["seed"] = p.theCase->integer("system", "seed");
+  else
+    run["configuration_file"] = fs::absolute(init.file).string();
+  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
+
+  // The checkpoint of the initial state: a run killed before its first periodic checkpoint resumes too.
+  Checkpoint& k = p.checkpoint;
+  k.position.state.assign(y.begin(), y.begin() + 3 * model->layout().particles);
+  k.position.state.push_back(y[model->layout().strain()]);
+  k.position.stageStartStrain = init.strain;
+  k.recorder.nextSnapshotStrain = p.setup.output.snapshotStrain;
+  k.runHash = hash;
+  const std::string text = checkpointText(k);
+  io::writeFileAtomically(dir / "checkpoint.json", text);
+  k = throughText(text, dir / "checkpoint.json");
   return p;
 }
 
-PreparedRun prepareResume(const std::filesystem::path& dir) {
+PreparedRun prepareResume(const fs::path& dir) {
   PreparedRun p;
-  if (!std::filesystem::exists(dir / "run.json"))
-    throw InputError((dir / "run.json").string() + ": not a shearjam run folder (no run.json)");
-  const io::Json run = io::readJsonFile(dir / "run.json", "run record");
-  const std::string caseText =
-      io::readJsonFields((dir / "run.json").string(), [&] { return run.at("case").get<std::string>(); });
-  p.theCase = std::make_unique<io::Case>(io::parseCaseText(caseText, (dir / "run.json").string(), caseSchema()));
+  const fs::path runFile = dir / "run.json";
+  if (!fs::exists(runFile)) throw InputError(runFile.string() + ": not a shearjam run folder (no run.json)");
+  p.run = io::readJsonFile(runFile, "run record");
+  const auto [caseText, recordedHash] = io::readJsonFields(runFile.string(), [&] {
+    return std::pair{p.run.at("case").get<std::string>(), p.run.at("run_hash").get<std::string>()};
+  });
+  p.theCase = std::make_unique<io::Case>(io::parseCaseText(caseText, runFile.string(), caseSchema()));
   p.setup = setupFromCase(*p.theCase);
-  const io::ConfigurationData initial = io::readConfiguration(dir / "initial.conf");
+  const std::string initialText = io::readTextFile(dir / "initial.conf", "initial configuration");
+  const io::ConfigurationData initial = io::parseConfiguration(initialText, (dir / "initial.conf").string());
   p.setup.scene.lx = initial.Lx;
   p.setup.scene.ly = initial.Ly;
   p.setup.scene.radius = initial.radius;
-  const Checkpoint k = readCheckpoint(dir / "checkpoint.json");
-  p.model = std::make_unique<StressControlledModel>(p.setup.scene);
-  const Index n = static_cast<Index>(initial.radius.size());
-  if (static_cast<Index>(k.position.state.size()) != 3 * n + 1)
-    throw InputError((dir / "checkpoint.json").string() + ": particle count does not match initial.conf");
-  std::vector<Vec2> x(n);
-  std::vector<Real> angle(n);
-  for (Index i = 0; i < n; ++i) {
-    x[i] = {k.position.state[3 * i], k.position.state[3 * i + 1]};
-    angle[i] = k.position.state[3 * i + 2];
-  }
-  p.start = k.position;
-  p.start.state = p.model->makeState(x, angle, k.position.state.back());
-  p.model->restoreSprings(k.springs, p.start.state);
-  p.finished = k.finished;
-  // Keep the time-series rows up to the checkpoint; later ones are recomputed.
+  const std::string hash = runHash(caseText, initialText);
+  if (hash != recordedHash)
+    throw InputError(runFile.string() + ": its case or initial.conf changed since the run started (run hash " + hash +
+                     ", recorded " + recordedHash + ")");
+  const fs::path checkpointFile = dir / "checkpoint.json";
+  p.checkpoint = readCheckpoint(checkpointFile);
+  checkCheckpointFits(p.checkpoint, checkpointFile.string(), hash, p.setup.plan.stresses.size(),
+                      initial.radius.size());
+  p.finished = p.checkpoint.position.stage == static_cast<int>(p.setup.plan.stresses.size());
+  if (p.finished) return p;
+  // The time series up to the checkpoint; later rows are written again. A run killed before its
+  // first periodic checkpoint may have written none.
+  if (p.checkpoint.recorder.timeseriesRows == 0) return p;
   const io::TsvData old = io::readTsv(dir / "timeseries.tsv");
-  const std::size_t timeColumn = old.columnIndex("time").value_or(0);
-  for (const auto& row : old.rows)
-    if (row[timeColumn] <= k.position.time) p.rows.addRow(row);
+  if (old.names != RunRecorder::timeSeriesColumns())
+    throw InputError((dir / "timeseries.tsv").string() + ": not the columns this shearjam writes");
+  if (old.rows.size() < p.checkpoint.recorder.timeseriesRows)
+    throw InputError((dir / "timeseries.tsv").string() + ": " + std::to_string(old.rows.size()) +
+                     " rows, fewer than the " + std::to_string(p.checkpoint.recorder.timeseriesRows) +
+                     " of the checkpoint");
+  for (std::size_t r = 0; r < p.checkpoint.recorder.timeseriesRows; ++r) p.rows.addRow(old.rows[r]);
   return p;
 }
 
-}  // namespace
-
-int runCommand(const std::vector<std::string>& args) {
-  const CommandLine cl = parseCommandLine(args, {"--set", "--out", "--quiet", "--resume", "--abort-after-steps"});
-  if (cl.help) {
-    std::fputs(kRunHelp, stdout);
-    return 0;
+// For the fault tests: raise a signal after a given number of steps of the whole run.
+class RaiseAfterSteps final : public ProtocolObserver {
+ public:
+  RaiseAfterSteps(const ShearProtocol& protocol, const std::string& spec) : protocol_(protocol) {
+    const std::size_t colon = spec.find(':');
+    const std::string name = colon == std::string::npos ? "KILL" : spec.substr(colon + 1);
+    try {
+      steps_ = std::stol(spec.substr(0, colon));
+    } catch (const std::exception&) {
+      throw InputError("--raise-after-steps: expected N:SIGNAL, got '" + spec + "'");
+    }
+    signal_ = name == "INT" ? SIGINT : name == "TERM" ? SIGTERM : name == "KILL" ? SIGKILL : 0;
+    if (signal_ == 0 || steps_ <= 0) throw InputError("--raise-after-steps: expected N:INT|TERM|KILL, got '" + spec + "'");
   }
-  if (!cl.positional.empty()) throw InputError("run: unexpected argument '" + cl.positional[0] + "'");
-  if (cl.resume && (cl.caseFile || !cl.overrides.empty() || cl.out))
-    throw InputError("--resume DIR continues the run in DIR with its own case: give no case file, --set or --out");
-  const auto wallStart = std::chrono::steady_clock::now();
-  const std::filesystem::path dir = cl.resume ? *cl.resume : cl.out.value_or("out");
-  PreparedRun p = cl.resume ? prepareResume(dir) : prepareFresh(cl, dir);
-  RunSetup& setup = p.setup;
-  StressControlledModel& model = *p.model;
-  if (setup.positionTolerance > 0) model.tolerances().position = model.tolerances().angle = setup.positionTolerance;
+  void onStep(int, Real, Real, Real, long) override {
+    if (protocol_.position().steps == steps_) std::raise(signal_);
+  }
 
-  io::Json run = io::Json::object();
-  run["case"] = p.theCase->toIni();
-  run["case_source"] = std::filesystem::absolute(p.theCase->sourceName()).string();
-  run["versions"] = versionsJson();
-  run["seed"] = p.theCase->integer("system", "seed");
-  run["host"] = hostName();
-  run["particles"] = setup.scene.radius.size();
-  run["box"] = io::Json::array({setup.scene.lx, setup.scene.ly});
-  run["initial_max_overlap"] = setup.initial.maxOverlap;
-  if (cl.resume) run["resumed_from_time"] = p.start.time;
-  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
+ private:
+  const ShearProtocol& protocol_;
+  long steps_ = 0;
+  int signal_ = 0;
+};
 
-  ShearProtocol protocol(model, setup.integrator, setup.plan);
-  RunRecorder recorder(dir, model, setup.output.snapshotStrain);
-  recorder.restoreTable(p.rows);
-  protocol.addObserver(recorder);
-  CheckpointWriter checkpoints(dir, protocol, model, recorder, setup.output.checkpointSeconds,
-                               cl.abortAfterSteps.value_or(0));
-  protocol.addObserver(checkpoints);
-  ProgressReporter progress(setup.plan.maxStageStrain, static_cast<int>(setup.plan.stresses.size()));
-  if (!cl.quiet) protocol.addObserver(progress);
+io::Json summaryJson(const ProtocolResult& result, double wall) {
+  io::Json summary = io::Json::object();
+  if (result.status == ProtocolStatus::Stopped) summary["interrupted"] = true;
+  summary["stages"] = stagesJson(result.stages);
+  summary["solver"] = countersJson(result.counters, result.factorizations);
+  summary["pair_list_builds"] = result.pairListBuilds;
+  summary["wall_seconds"] = wall;
+  summary["peak_rss_mb"] = peakRssMegabytes();
+  return summary;
+}
 
-  ProtocolResult result;
+int reportFailure(const fs::path& dir, const NumericalError& e, ShearProtocol& protocol,
+                  StressControlledModel& model, RunRecorder& recorder) {
+  const ProtocolPosition& at = protocol.position();
+  recorder.flush();
+  io::writeConfiguration(dir / "last_good.conf", configurationOf(model, at.state));
+  io::Json f = io::Json::object();
+  f["error"] = e.what();
+  f["time"] = at.time;
+  f["strain"] = at.state[model.layout().strain()];
+  f["stage"] = at.stage;
+  f["step"] = at.steps;
   try {
-    result = protocol.resume(p.start, p.finished);
-  } catch (const NumericalError& e) {    const ProtocolPosition& at = protocol.position();
-    recorder.flush();
-    io::writeConfiguration(dir / "last_good.conf", configurationOf(model, at.state));
-    io::Json f = io::Json::object();
-    f["error"] = e.what();
-    f["time"] = at.time;
-    f["strain"] = at.state[model.layout().strain()];
-    f["stage"] = at.stage;
     const Evaluation& ev = model.evaluate(at.state.data());
     Real worst = 0;
     Index worstParticle = 0;
@@ -174,32 +238,105 @@ int runCommand(const std::vector<std::string>& args) {
     }
     f["worst_particle"] = worstParticle;
     f["worst_particle_speed"] = worst;
-    f["last_good_configuration"] = "last_good.conf";
-    // The stages finished before the failure are results: keep them (and a checkpoint to resume).
-    f["finished_stages"] = stagesJson(protocol.finishedStages());
-    checkpoints.write();
-    io::writeFileAtomically(dir / "failure.json", io::dumpJson(f, 1));
-    std::fprintf(stderr, "shearjam: numerical failure in stage %d at t = %g, strain %g: %s\n"
-                         "  diagnostic in %s, last good state in %s\n",
-                 at.stage, at.time, at.state[model.layout().strain()], e.what(), (dir / "failure.json").c_str(),
-                 (dir / "last_good.conf").c_str());
-    return 3;
+  } catch (const NumericalError& again) {
+    // The last accepted state itself cannot be evaluated: say so instead of a fastest particle.
+    f["evaluation_at_last_good_state"] = again.what();
   }
-  checkpoints.write();
-  io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  io::Json summary = io::Json::object();
-  summary["stages"] = stagesJson(result.stages);
-  summary["solver"] = countersJson(result.counters, result.factorizations);
-  summary["pair_list_builds"] = result.pairListBuilds;
-  summary["wall_seconds"] = wall;
-  summary["peak_rss_mb"] = peakRssMegabytes();
-  io::writeFileAtomically(dir / "summary.json", io::dumpJson(summary, 1));
-  run["wall_seconds"] = wall;
-  run["solver"] = countersJson(result.counters, result.factorizations);
-  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
-  if (!cl.quiet) std::fprintf(stderr, "results in %s (summary.json, timeseries.tsv, snapshots/)\n", dir.c_str());
-  return 0;
+  f["last_good_configuration"] = "last_good.conf";
+  // The stages finished before the failure are results; checkpoint.json (the last periodic one)
+  // is left as it is, so --resume repeats the run from there.
+  f["finished_stages"] = stagesJson(protocol.finishedStages());
+  io::writeFileAtomically(dir / "failure.json", io::dumpJson(f, 1));
+  std::fprintf(stderr, "shearjam: numerical failure in stage %d at t = %g, strain %g: %s\n"
+                       "  diagnostic in %s, last good state in %s\n",
+               at.stage, at.time, at.state[model.layout().strain()], e.what(), (dir / "failure.json").c_str(),
+               (dir / "last_good.conf").c_str());
+  return 3;
+}
+
+int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
+  const RunSetup& setup = p.setup;
+  StopSignals signals;
+  ProgressReporter progress(setup.plan.maxStageStrain, static_cast<int>(setup.plan.stresses.size()));
+  Checkpoint k = p.checkpoint;
+  io::TsvTable rows = p.rows;
+  auto segmentStart = Clock::now();
+  const auto elapsed = [&] { return k.wallSeconds + std::chrono::duration<double>(Clock::now() - segmentStart).count(); };
+  while (true) {
+    StressControlledModel model(setup.scene);
+    if (setup.positionTolerance > 0) model.tolerances().position = model.tolerances().angle = setup.positionTolerance;
+    const ProtocolPosition start = restoreModel(model, k);
+    ShearProtocol protocol(model, setup.integrator, setup.plan);
+    protocol.setPauses(setup.output.checkpointSteps, [] { return StopSignals::received() != 0; });
+    RunRecorder recorder(dir, model, setup.output.snapshotStrain, k.recorder);
+    recorder.restoreTable(rows);
+    protocol.addObserver(recorder);
+    std::optional<RaiseAfterSteps> raise;
+    if (cl.raiseAfterSteps) protocol.addObserver(raise.emplace(protocol, *cl.raiseAfterSteps));
+    if (!cl.quiet) protocol.addObserver(progress);
+
+    ProtocolResult result;
+    try {
+      result = protocol.resume(start, k.finished);
+    } catch (const NumericalError& e) {
+      return reportFailure(dir, e, protocol, model, recorder);
+    }
+    const double wall = elapsed();
+    if (result.status == ProtocolStatus::Paused) {
+      recorder.flush();  // first, so that the rows the checkpoint counts are on disk
+      const std::string text = checkpointText(captureCheckpoint(protocol, model, recorder, wall, k.runHash));
+      io::writeFileAtomically(dir / "checkpoint.json", text);
+      k = throughText(text, dir / "checkpoint.json");
+      rows = recorder.table();
+      segmentStart = Clock::now();
+      continue;
+    }
+    if (result.status == ProtocolStatus::Stopped) {
+      // checkpoint.json stays the last periodic one: resuming from a point where the uninterrupted
+      // run did not restart would not reproduce it.
+      recorder.flush();
+      io::writeFileAtomically(dir / "summary.json", io::dumpJson(summaryJson(result, wall), 1));
+      const int signal = StopSignals::received();
+      const ProtocolPosition& at = protocol.position();
+      std::fprintf(stderr,
+                   "shearjam: stopped by %s in stage %d at t = %g (step %ld); summary.json marks it interrupted; "
+                   "shearjam run --resume %s continues from step %ld\n",
+                   signal == SIGINT ? "SIGINT" : "SIGTERM", at.stage, at.time, at.steps, dir.c_str(), k.position.steps);
+      return exitStatusFor(signal);
+    }
+    io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));
+    io::writeFileAtomically(dir / "summary.json", io::dumpJson(summaryJson(result, wall), 1));
+    p.run["wall_seconds"] = wall;
+    p.run["solver"] = countersJson(result.counters, result.factorizations);
+    io::writeFileAtomically(dir / "run.json", io::dumpJson(p.run, 1));
+    // Last: a finished checkpoint means that every result above is written.
+    io::writeFileAtomically(dir / "checkpoint.json",
+                            checkpointText(captureCheckpoint(protocol, model, recorder, wall, k.runHash)));
+    if (!cl.quiet) std::fprintf(stderr, "results in %s (summary.json, timeseries.tsv, snapshots/)\n", dir.c_str());
+    return 0;
+  }
+}
+
+}  // namespace
+
+int runCommand(const std::vector<std::string>& args) {
+  const CommandLine cl =
+      parseCommandLine(args, {"--set", "--out", "--quiet", "--resume", "--overwrite", "--raise-after-steps"});
+  if (cl.help) {
+    std::fputs(kRunHelp, stdout);
+    return 0;
+  }
+  if (!cl.positional.empty()) throw InputError("run: unexpected argument '" + cl.positional[0] + "'");
+  if (cl.resume && (cl.caseFile || !cl.overrides.empty() || cl.out || cl.overwrite))
+    throw InputError("--resume DIR continues the run in DIR with its own case: give no case file, --set, --out or --overwrite");
+  const fs::path dir = cl.resume ? *cl.resume : cl.out.value_or("out");
+  PreparedRun p = cl.resume ? prepareResume(dir) : prepareFresh(cl, dir);
+  if (p.finished) {
+    std::fprintf(stderr, "shearjam: the run in %s is finished (summary.json): nothing to resume, nothing changed\n",
+                 dir.c_str());
+    return 0;
+  }
+  return execute(p, dir, cl);
 }
 
 }  // namespace shearjam::app

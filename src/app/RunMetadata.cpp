@@ -5,6 +5,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
+
 #include <Eigen/Core>
 #include <boost/version.hpp>
 
@@ -35,6 +38,20 @@ double peakRssMegabytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;  // Linux reports kilobytes
+}
+
+std::string runHash(std::string_view caseText, std::string_view initialConfiguration) {
+  // FNV-1a: not for security, only to tell runs apart; a NUL between the parts keeps them apart.
+  std::uint64_t h = 14695981039346656037ull;
+  const auto add = [&](std::string_view text) {
+    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  };
+  add(caseText);
+  add(std::string_view("\0", 1));
+  add(initialConfiguration);
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
 
 }  // namespace shearjam::app

@@ -18,11 +18,13 @@ const std::vector<std::string>& RunRecorder::timeSeriesColumns() {
   return names;
 }
 
-RunRecorder::RunRecorder(std::filesystem::path dir, const StressControlledModel& model, Real snapshotStrain)
+RunRecorder::RunRecorder(std::filesystem::path dir, const StressControlledModel& model, Real snapshotStrain,
+                         RecorderPosition from)
     : dir_(std::move(dir)),
       model_(model),
       snapshotStrain_(snapshotStrain),
-      nextSnapshotStrain_(snapshotStrain),
+      nextSnapshotStrain_(from.nextSnapshotStrain),
+      snapshots_(from.snapshots),
       table_(timeSeriesColumns()) {
   std::filesystem::create_directories(dir_ / "snapshots");
 }

@@ -1,5 +1,9 @@
 #include "shearjam/app/RunSetup.hpp"
 
+#include <cmath>
+
+#include "shearjam/app/ConfigurationCheck.hpp"
+
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/geometry/RandomPacking.hpp"
 #include "shearjam/io/ConfigurationFile.hpp"
@@ -43,11 +47,49 @@ RunSetup setupFromCase(const io::Case& c) {
   s.plan.sampleStrain = c.real("output", "sample_strain");
   s.plan.sampleSteps = static_cast<int>(c.integer("output", "sample_steps"));
   s.output.snapshotStrain = c.real("output", "snapshot_strain");
-  s.output.checkpointSeconds = c.real("output", "checkpoint_seconds");
+  s.output.checkpointSteps = static_cast<long>(c.integer("output", "checkpoint_steps"));
   return s;
 }
 
-InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
+namespace {
+
+// Keys of [system] that a configuration file decides, and whether a given value disagrees with it.
+void warnAboutOverriddenKeys(const io::Case& c, bool caseIsDefault, const std::string& file,
+                             InitialConfiguration& init, std::size_t particles) {
+  const auto given = [&](const char* key) {
+    if (!c.isSet("system", key)) return false;
+    return c.source("system", key) == io::ValueSource::CommandLine || !caseIsDefault;
+  };
+  const auto warn = [&](const char* key, const std::string& used) {
+    return c.sourceName() + ": [system] " + key + " = " + c.string("system", key) + " is not used: the configuration file " +
+           file + " has " + used;
+  };
+  std::vector<std::string>& warnings = init.warnings;
+  if (given("particles") && c.integer("system", "particles") != static_cast<long long>(particles))
+    warnings.push_back(warn("particles", std::to_string(particles) + " particles"));
+  const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-6 * std::abs(b); };
+  if (given("area_fraction") && differs(c.real("system", "area_fraction"), init.areaFraction))
+    warnings.push_back(warn("area_fraction", "area fraction " + std::to_string(init.areaFraction)));
+  if (given("size_ratio") && differs(c.real("system", "size_ratio"), init.sizeRatio))
+    warnings.push_back(warn("size_ratio", "size ratio " + std::to_string(init.sizeRatio)));
+}
+
+}  // namespace
+
+void explainBoxTooSmall(const io::Case& c, const std::function<void()>& build) {
+  try {
+    build();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.find("box too small") == std::string::npos) throw;
+    throw InputError(c.sourceName() + ": [system] particles / size_ratio / skin: " + what +
+                     "; the box grows with [system] particles (and shrinks with area_fraction), the list distance "
+                     "with [system] size_ratio, [system] skin and [lubrication] cutoff: use more particles or a "
+                     "smaller skin");
+  }
+}
+
+InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, bool caseIsDefault) {
   InitialConfiguration init;
   const std::string file = c.path("system", "configuration").string();
   if (!file.empty()) {
@@ -57,12 +99,29 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
     } catch (const InputError& e) {
       throw InputError(c.sourceName() + ": [system] configuration: " + e.what());
     }
+    if (d.radius.empty())
+      throw InputError(c.sourceName() + ": [system] configuration: " + file + ": expected at least one particle");
+    const auto describe = [&](int i) {
+      return "particle " + std::to_string(i) + " (" + file + " line " + std::to_string(configurationLine(i)) + ")";
+    };
+    ConfigurationFacts facts;
+    try {
+      facts = checkConfiguration(d.position, d.radius, d.Lx, d.Ly, d.strain, describe);
+    } catch (const InputError& e) {
+      throw InputError(c.sourceName() + ": [system] configuration: " + e.what());
+    }
     scene.lx = d.Lx;
     scene.ly = d.Ly;
     scene.radius = d.radius;
     init.position = d.position;
     init.angle = d.angle.empty() ? std::vector<Real>(d.position.size(), 0.0) : d.angle;
     init.strain = d.strain;
+    init.maxOverlap = facts.maxOverlap;
+    init.areaFraction = facts.areaFraction;
+    init.sizeRatio = facts.sizeRatio;
+    init.file = file;
+    init.warnings = facts.warnings;
+    warnAboutOverriddenKeys(c, caseIsDefault, file, init, d.radius.size());
     return init;
   }
   PackingSettings p;
@@ -70,13 +129,27 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
   p.areaFraction = c.real("system", "area_fraction");
   p.sizeRatio = c.real("system", "size_ratio");
   p.seed = static_cast<unsigned long>(c.integer("system", "seed"));
-  const Packing packing = makeRandomPacking(p);
+  Packing packing;
+  explainBoxTooSmall(c, [&] { packing = makeRandomPacking(p); });
   scene.lx = packing.lx;
   scene.ly = packing.ly;
   scene.radius = packing.radius;
   init.position = packing.position;
   init.angle.assign(packing.position.size(), 0.0);
-  init.maxOverlap = packing.maxOverlap;
+  ConfigurationFacts facts;
+  try {
+    facts = checkConfiguration(packing.position, packing.radius, packing.lx, packing.ly, 0,
+                               [](int i) { return "particle " + std::to_string(i); });
+  } catch (const InputError& e) {
+    throw InputError(c.sourceName() + ": [system] area_fraction = " + c.string("system", "area_fraction") +
+                     ": the random packing could not be relaxed: " + e.what());
+  }
+  init.maxOverlap = facts.maxOverlap;
+  init.areaFraction = facts.areaFraction;
+  init.sizeRatio = facts.sizeRatio;
+  for (const std::string& w : facts.warnings)
+    init.warnings.push_back(c.sourceName() + ": [system] area_fraction = " + c.string("system", "area_fraction") +
+                            ": the relaxed random packing still has large overlaps: " + w);
   return init;
 }
 

@@ -135,7 +135,14 @@ const Evaluation& StressControlledModel::evaluate(const Real* y) {
   if (static_cast<Index>(cache_.state.size()) == n &&
       std::memcmp(cache_.state.data(), y, sizeof(Real) * n) == 0)
     return cache_;
-  computeEvaluation(y, cache_);
+  try {
+    computeEvaluation(y, cache_);
+  } catch (...) {
+    // A failed evaluation leaves cache_ half written under y's key: the next evaluate(y) (the
+    // failure diagnostic, a retry at the same state) would read stale or empty vectors.
+    invalidate();
+    throw;
+  }
   return cache_;
 }
 
@@ -226,6 +233,8 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   }
   e.rates(layout_.strain()) = e.shearRate;
   computeSpringRates(y, e);
+  // NaN from a degenerate pair (coincident centres) or an overflowing solve: let CVODE cut the step.
+  if (!e.rates.allFinite()) throw RecoverableError("the state rates are not finite");
 }
 
 void StressControlledModel::computeSpringRates(const Real* y, Evaluation& e) const {

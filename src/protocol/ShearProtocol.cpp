@@ -25,6 +25,15 @@ integrate::SolverCounters ShearProtocol::counters() const {
 
 long ShearProtocol::factorizations() const { return position_.priorFactorizations + model_.factorizations(); }
 
+long ShearProtocol::pairListBuilds() const {
+  return position_.priorPairListBuilds + model_.pairListBuilds() - buildsAtStart_;
+}
+
+void ShearProtocol::setPauses(long everySteps, std::function<bool()> stopRequested) {
+  pauseEvery_ = everySteps;
+  stopRequested_ = std::move(stopRequested);
+}
+
 ProtocolResult ShearProtocol::run(std::vector<Real> y0) {
   ProtocolPosition start;
   start.state = std::move(y0);
@@ -34,6 +43,8 @@ ProtocolResult ShearProtocol::run(std::vector<Real> y0) {
 
 ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<StageResult> done) {
   position_ = from;
+  // The builds of the model's set-up (makeState) belong to whoever built it, not to this run.
+  buildsAtStart_ = model_.pairListBuilds();
   integrate::CvodeIntegrator integrator(model_, settings_);
   integrator_ = &integrator;
   // However this ends (a numerical failure throws), the integrator's work goes into the position
@@ -42,29 +53,53 @@ ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<S
     ShearProtocol& p;
     ~Detach() {
       p.position_.priorCounters = p.counters();
+      p.position_.priorPairListBuilds = p.pairListBuilds();
+      p.buildsAtStart_ = p.model_.pairListBuilds();
       p.integrator_ = nullptr;
     }
   } detach{*this};
-  ProtocolResult result;
   finished_ = std::move(done);
+  status_ = ProtocolStatus::Finished;
   bool fresh = true;
-  for (; position_.stage < static_cast<int>(plan_.stresses.size()); ++position_.stage) {
-    finished_.push_back(runStage(integrator, fresh));
+  while (position_.stage < static_cast<int>(plan_.stresses.size())) {
+    const std::optional<StageResult> r = runStage(integrator, fresh);
     fresh = false;
+    if (!r) break;  // paused or stopped inside the stage
+    finished_.push_back(*r);
+    ++position_.stage;
     position_.stageStartStrain = position_.state[model_.layout().strain()];
     position_.stageStartTime = position_.time;
     position_.Zmin = 1e300;
+    position_.stageStarted = false;
+    position_.stageSteps = 0;
+    position_.lastSampleStrain = 0;
+    position_.stepsSinceSample = 0;
   }
+  ProtocolResult result;
+  result.status = status_;
   result.stages = finished_;
+  if (status_ == ProtocolStatus::Stopped) result.stages.push_back(interrupted_);
   result.counters = counters();
   result.factorizations = factorizations();
-  result.pairListBuilds = model_.pairListBuilds();
+  result.pairListBuilds = pairListBuilds();
   result.finalState = position_.state;
   result.finalTime = position_.time;
   return result;
 }
 
-StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool fresh) {
+void ShearProtocol::fillStageResult(StageResult& r, const Sample& s) const {
+  r.strain = position_.state[model_.layout().strain()] - position_.stageStartStrain;
+  r.time = position_.time;
+  r.duration = position_.time - position_.stageStartTime;
+  r.Z = s.count.Z;
+  r.Zmin = position_.Zmin;
+  const Real P = s.stress.pressure();
+  r.sigmaXYoverP = P != 0 ? s.stress.total.xy / P : 0;
+  r.rattlers = s.count.rattlers;
+  r.maxOverlap = s.maxOverlap;
+}
+
+std::optional<StageResult> ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool fresh) {
   const Real stress = plan_.stresses[position_.stage];
   model_.setImposedStress(stress);
   RootSettings& roots = model_.rootSettings();
@@ -84,13 +119,13 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
   const Index strainIndex = model_.layout().strain();
   StageResult r;
   r.stress = stress;
-  {
+  r.steps = position_.stageSteps;
+  if (!position_.stageStarted) {
     const Sample first = sampleAt(position_.state.data(), position_.time);
     position_.Zmin = std::min(position_.Zmin, first.count.Z);
     for (auto* o : observers_) o->onSample(first);
+    position_.stageStarted = true;
   }
-  Real lastSampleStrain = 0;
-  int stepsSinceSample = 0;
   const Real tStop = position_.stageStartTime + plan_.maxStageTime;
   bool ended = false;
   while (!ended) {
@@ -100,6 +135,8 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
                            std::to_string(position_.time));
     const integrate::CvodeIntegrator::StepResult step = integrator.step(tStop);
     ++r.steps;
+    ++position_.steps;
+    position_.stageSteps = r.steps;
     position_.time = step.t;
     position_.state.assign(integrator.state(), integrator.state() + model_.size());
     const Evaluation& e = model_.evaluate(position_.state.data());
@@ -138,27 +175,29 @@ StageResult ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool
     // written out.
     position_.Zmin = std::min(position_.Zmin, contactNumber(model_, model_.evaluate(position_.state.data())).Z);
     const Real strainNow = position_.state[strainIndex] - position_.stageStartStrain;
-    const bool due = std::abs(strainNow - lastSampleStrain) >= plan_.sampleStrain || ++stepsSinceSample >= plan_.sampleSteps;
-    if (!due && !ended) continue;
-    const Sample s = sampleAt(position_.state.data(), position_.time);
-    lastSampleStrain = strainNow;
-    stepsSinceSample = 0;
-    if (!ended) {
-      for (auto* o : observers_) o->onSample(s);
-    } else {
-      r.strain = strainNow;
-      r.time = position_.time;
-      r.duration = position_.time - position_.stageStartTime;
-      r.Z = s.count.Z;
-      r.Zmin = position_.Zmin;
-      const Real P = s.stress.pressure();
-      r.sigmaXYoverP = P != 0 ? s.stress.total.xy / P : 0;
-      r.rattlers = s.count.rattlers;
-      r.maxOverlap = s.maxOverlap;
+    const bool due = std::abs(strainNow - position_.lastSampleStrain) >= plan_.sampleStrain ||
+                     ++position_.stepsSinceSample >= plan_.sampleSteps;
+    if (due || ended) {
+      const Sample s = sampleAt(position_.state.data(), position_.time);
+      position_.lastSampleStrain = strainNow;
+      position_.stepsSinceSample = 0;
+      if (ended) fillStageResult(r, s);
       for (auto* o : observers_) {
         o->onSample(s);
-        o->onStageEnd(s, r);
+        if (ended) o->onStageEnd(s, r);
       }
+    }
+    if (ended) break;
+    if (stopRequested_ && stopRequested_()) {
+      interrupted_ = r;
+      interrupted_.end = StageEnd::Interrupted;
+      fillStageResult(interrupted_, sampleAt(position_.state.data(), position_.time));
+      status_ = ProtocolStatus::Stopped;
+      return std::nullopt;
+    }
+    if (pauseEvery_ > 0 && position_.steps % pauseEvery_ == 0) {
+      status_ = ProtocolStatus::Paused;
+      return std::nullopt;
     }
   }
   return r;

@@ -1,43 +1,62 @@
 #pragma once
-// Checkpoints: where the protocol is (stage, time, full ODE state), the springs by pair and the
-// finished stages, written atomically to DIR/checkpoint.json every output.checkpoint_seconds and
-// at the end of every stage; `shearjam run --resume DIR` continues from it.
-#include "shearjam/core/ParameterDecl.hpp"
-#include <chrono>
+// Checkpoints: where the protocol is (stage, time, full ODE state and the running stage's
+// bookkeeping), the springs by pair, the finished stages, the work counters and the recorder's
+// position, written atomically to DIR/checkpoint.json every output.checkpoint_steps steps and at
+// the end. Each checkpoint is also a restart of the uninterrupted run (RunCommand.cpp), so that
+// `shearjam run --resume DIR` continues to bitwise the result of a run that never stopped.
+//
+// Reading is checked (README "Outputs"): the format version, the hash of the run (resolved case
+// and initial configuration) against run.json, the stage index, the state's length and every
+// value's finiteness. Anything else is an InputError (exit status 2) naming the file and why.
+#include <cstddef>
 #include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
 
-#include "shearjam/app/RunRecorder.hpp"
+#include "shearjam/core/ParameterDecl.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
 
 namespace shearjam::app {
 
+class RunRecorder;
+
+constexpr int kCheckpointVersion = 2;
+
+// Where the recorder is: rows of timeseries.tsv and snapshots written, the next snapshot strain.
+struct RecorderPosition {
+  std::size_t timeseriesRows = 0;
+  int snapshots = 0;
+  Real nextSnapshotStrain = 0;
+};
+
 struct Checkpoint {
-  ProtocolPosition position;
+  ProtocolPosition position;  // state: x, y, angle of each particle, then the strain
   std::vector<StressControlledModel::SpringRecord> springs;
   std::vector<StageResult> finished;
+  RecorderPosition recorder;
+  double wallSeconds = 0;  // of the whole run so far
+  std::string runHash;     // runHash() of the run's case and initial configuration
 };
 
-io::Json checkpointJson(const ShearProtocol& protocol, const StressControlledModel& model);
+// The checkpoint of a run paused at a step boundary (or finished).
+Checkpoint captureCheckpoint(const ShearProtocol& protocol, const StressControlledModel& model,
+                             const RunRecorder& recorder, double wallSeconds, std::string runHash);
+
+io::Json checkpointJson(const Checkpoint& k);
+// The structure and finiteness of every value; `sourceName` names the file in errors.
+Checkpoint checkpointFromJson(const io::Json& c, std::string_view sourceName);
 Checkpoint readCheckpoint(const std::filesystem::path& file);
+// That the checkpoint belongs to this run and fits it: same run hash, stage index in [0, stages],
+// one finished stage per stage before it, 3 N particle values, springs between listed particles.
+void checkCheckpointFits(const Checkpoint& k, std::string_view sourceName, const std::string& runHash,
+                         std::size_t stages, std::size_t particles);
 
-// Writes checkpoints while the protocol runs.
-class CheckpointWriter final : public ProtocolObserver {
- public:
-  CheckpointWriter(std::filesystem::path dir, const ShearProtocol& protocol, const StressControlledModel& model,
-                   const RunRecorder& recorder, double intervalSeconds, long abortAfterSteps);
-  void onStep(int stage, Real time, Real stageStrain, Real shearRate, long steps) override;
-  void write() const;
-
- private:
-  std::filesystem::path dir_;
-  const ShearProtocol& protocol_;
-  const StressControlledModel& model_;
-  const RunRecorder& recorder_;
-  double interval_;
-  long abortAfterSteps_, steps_ = 0;
-  std::chrono::steady_clock::time_point last_;
-};
+// The model set up at the checkpoint: state laid out afresh (pair list, spring slots), springs put
+// back. Returns the position to resume from. A fresh run starts from the checkpoint of its
+// initial state and goes through here too, so every run starts the same way.
+ProtocolPosition restoreModel(StressControlledModel& model, const Checkpoint& k);
 
 // The case-file keys this component owns (see docs/case-file.md).
 std::vector<ParameterDecl> checkpointParameters();

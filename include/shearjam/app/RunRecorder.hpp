@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "shearjam/app/Checkpoint.hpp"
 #include "shearjam/io/TsvTable.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
 
@@ -13,7 +14,10 @@ namespace shearjam::app {
 
 class RunRecorder final : public ProtocolObserver {
  public:
-  RunRecorder(std::filesystem::path dir, const StressControlledModel& model, Real snapshotStrain);
+  // `from`: where the run's recorder was at its checkpoint (snapshot numbering and spacing go on
+  // from there); a fresh run's has next_snapshot_strain = snapshotStrain.
+  RunRecorder(std::filesystem::path dir, const StressControlledModel& model, Real snapshotStrain,
+              RecorderPosition from);
 
   void onSample(const Sample& s) override;
   void onStageEnd(const Sample& s, const StageResult& r) override;
@@ -23,6 +27,7 @@ class RunRecorder final : public ProtocolObserver {
   static const std::vector<std::string>& timeSeriesColumns();
   const io::TsvTable& table() const { return table_; }
   void restoreTable(io::TsvTable t) { table_ = std::move(t); }
+  RecorderPosition position() const { return {table_.rowCount(), snapshots_, nextSnapshotStrain_}; }
 
  private:
   void writeSnapshot(const Sample& s, const std::string& label);

@@ -1,6 +1,8 @@
 #pragma once
 // Everything a run needs, built from a validated case: the scene, the initial configuration, the
 // integrator settings and the stress programme. No work is done before this succeeds.
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "shearjam/dynamics/Scene.hpp"
@@ -14,12 +16,16 @@ struct InitialConfiguration {
   std::vector<Vec2> position;
   std::vector<Real> angle;
   Real strain = 0;
-  Real maxOverlap = 0;  // after the relaxation
+  Real maxOverlap = 0;  // largest overlap, in a (after the relaxation of a random packing)
+  Real areaFraction = 0;
+  Real sizeRatio = 1;
+  std::string file;                   // the configuration file, empty for a random packing
+  std::vector<std::string> warnings;  // to print before the run starts
 };
 
 struct OutputSettings {
   Real snapshotStrain = 0;
-  Real checkpointSeconds = 300;
+  long checkpointSteps = 1000;
 };
 
 struct RunSetup {
@@ -33,7 +39,14 @@ struct RunSetup {
 
 // The scene and the settings (cheap; no configuration yet).
 RunSetup setupFromCase(const io::Case& c);
-// The initial configuration: the case's configuration file, or a relaxed random packing.
-InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene);
+// The initial configuration: the case's configuration file, or a relaxed random packing, checked
+// (ConfigurationCheck.hpp). With a configuration file, [system] particles, area_fraction,
+// size_ratio and seed are not used: a value given for one of them that disagrees with the file is
+// a warning, unless it comes from the embedded default case (`caseIsDefault`).
+InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, bool caseIsDefault = false);
+
+// Runs `build` (which constructs a pair list) and words a "box too small" error with the keys
+// that decide the box and the list distance.
+void explainBoxTooSmall(const io::Case& c, const std::function<void()>& build);
 
 }  // namespace shearjam::app

@@ -3,6 +3,7 @@
 // a root (jammed, strain limit) and followed by a restart, since a stress change is a
 // discontinuity (numerics.md "Friction and switches"). Stick/slip roots restart too.
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "shearjam/dynamics/StressControlledModel.hpp"
@@ -41,8 +42,16 @@ class ProtocolObserver {
   virtual void onStageEnd(const Sample&, const StageResult&) {}
 };
 
+// How ShearProtocol::resume returned.
+enum class ProtocolStatus {
+  Finished,  // every stage ran
+  Paused,    // at a pause point (every pauseEverySteps steps): the caller checkpoints and goes on
+  Stopped    // the stop request was seen after a step: the caller ends the run
+};
+
 struct ProtocolResult {
-  std::vector<StageResult> stages;
+  ProtocolStatus status = ProtocolStatus::Finished;
+  std::vector<StageResult> stages;  // finished ones; for Stopped, then the running one (Interrupted)
   integrate::SolverCounters counters;
   long factorizations = 0;
   long pairListBuilds = 0;
@@ -58,10 +67,18 @@ struct ProtocolPosition {
   Real stageStartTime = 0;
   Real Zmin = 1e300;
   std::vector<Real> state;
+  // The running stage's bookkeeping, so that a run continued from here samples and counts exactly
+  // as one that never stopped.
+  bool stageStarted = false;  // its first sample is written (and its integrator started)
+  long stageSteps = 0;
+  long steps = 0;  // protocol steps of the whole run: pause points are multiples of the interval
+  Real lastSampleStrain = 0;
+  int stepsSinceSample = 0;
   // Work done before this position was reached by earlier runs (a resumed run's first part), so
   // that the counters of a resumed run are those of the whole run.
   integrate::SolverCounters priorCounters;
   long priorFactorizations = 0;
+  long priorPairListBuilds = 0;
 };
 
 class ShearProtocol {
@@ -69,9 +86,14 @@ class ShearProtocol {
   ShearProtocol(StressControlledModel& model, integrate::IntegratorSettings settings, StagePlan plan);
 
   void addObserver(ProtocolObserver& o) { observers_.push_back(&o); }
+  // Return Paused after every `everySteps` steps of the whole run (0: never), and Stopped after the
+  // first step at which `stopRequested()` is true. Both are step boundaries: position() is then
+  // an accepted state with every sample of that step delivered.
+  void setPauses(long everySteps, std::function<bool()> stopRequested);
 
   ProtocolResult run(std::vector<Real> y0);
-  // Continue from a position (a checkpoint); finished stages are given by `done`.
+  // Continue from a position (a checkpoint); finished stages are given by `done`. The integrator
+  // starts afresh at `from` (CVODE keeps no history across a checkpoint).
   ProtocolResult resume(const ProtocolPosition& from, std::vector<StageResult> done);
 
   // The last accepted position (for checkpoints and for diagnostics after a failure).
@@ -81,9 +103,12 @@ class ShearProtocol {
   // Work so far, including the earlier runs of a resumed one.
   integrate::SolverCounters counters() const;
   long factorizations() const;
+  long pairListBuilds() const;
 
  private:
-  StageResult runStage(integrate::CvodeIntegrator& integrator, bool fresh);
+  // nullopt when the stage pauses or stops before its end (status_ says which).
+  std::optional<StageResult> runStage(integrate::CvodeIntegrator& integrator, bool fresh);
+  void fillStageResult(StageResult& r, const Sample& s) const;
   Sample sampleAt(const Real* y, Real t);
 
   StressControlledModel& model_;
@@ -93,6 +118,11 @@ class ShearProtocol {
   ProtocolPosition position_;
   std::vector<StageResult> finished_;
   const integrate::CvodeIntegrator* integrator_ = nullptr;  // the one running, for counters
+  long pauseEvery_ = 0;
+  std::function<bool()> stopRequested_;
+  ProtocolStatus status_ = ProtocolStatus::Finished;
+  StageResult interrupted_;  // the running stage when the stop request was seen
+  long buildsAtStart_ = 0;  // the model's pair-list builds when resume() began
 };
 
 }  // namespace shearjam

@@ -20,7 +20,8 @@ struct StagePlan {
 };
 
 // How a stage ended.
-enum class StageEnd { Jammed, StrainLimit, TimeLimit };
+// Interrupted: the run was stopped (a signal) while the stage ran; only in an interrupted summary.
+enum class StageEnd { Jammed, StrainLimit, TimeLimit, Interrupted };
 
 // The case-file keys this component owns (see docs/case-file.md).
 std::vector<ParameterDecl> stagePlanParameters();

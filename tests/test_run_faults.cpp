@@ -1,0 +1,140 @@
+// What a run survives (README "Outputs"): SIGKILL, SIGINT and SIGTERM at several points followed
+// by --resume give byte for byte the files of a run that never stopped; a second signal stops at
+// once without breaking a file; one run per folder; resuming a finished run changes nothing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "CliHarness.hpp"
+#include "shearjam/io/Json.hpp"
+#include "shearjam/io/TsvTable.hpp"
+
+namespace shearjam {
+namespace {
+
+using namespace shearjam::testing;
+
+// 32 discs through the three reversal stages: about 2700 steps, checkpoints every 200.
+const std::string kCase =
+    "--quiet --set system.particles=32 --set system.area_fraction=0.8 --set output.checkpoint_steps=200 "
+    "--set output.snapshot_strain=0.01";
+
+// summary.json without what depends on the machine (wall time and memory).
+std::string summaryResults(const fs::path& dir) {
+  io::Json s = io::parseJson(readFile(dir / "summary.json"), "summary.json");
+  s.erase("wall_seconds");
+  s.erase("peak_rss_mb");
+  return s.dump(1);
+}
+
+std::map<std::string, std::string> snapshots(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir / "snapshots")) files[e.path().filename().string()] = readFile(e.path());
+  return files;
+}
+
+void expectSameResults(const fs::path& whole, const fs::path& resumed) {
+  EXPECT_EQ(summaryResults(resumed), summaryResults(whole));
+  EXPECT_TRUE(readFile(resumed / "timeseries.tsv") == readFile(whole / "timeseries.tsv")) << "timeseries.tsv differs";
+  EXPECT_TRUE(snapshots(resumed) == snapshots(whole)) << "snapshots differ";
+  EXPECT_EQ(readFile(resumed / "final.conf"), readFile(whole / "final.conf"));
+}
+
+TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
+  ASSERT_EQ(shearjam("run " + kCase + " --out whole").status, 0);
+  // Before the first periodic checkpoint, inside stage 0, inside stage 1 (SIGINT), stage 2 (SIGTERM).
+  // (The shell reports a process killed by SIGKILL as 137.)
+  const std::vector<std::pair<std::string, int>> cuts{
+      {"1:KILL", 137}, {"777:KILL", 137}, {"1234:INT", 130}, {"2100:TERM", 143}};
+  for (const auto& [cut, status] : cuts) {
+    SCOPED_TRACE(cut);
+    const std::string dir = "cut" + cut.substr(0, cut.find(':'));
+    const Outcome stopped = shearjam("run " + kCase + " --raise-after-steps " + cut + " --out " + dir);
+    EXPECT_EQ(stopped.status, status) << stopped.err;
+    if (status != 137) {
+      // A stop by a signal: one line, a summary with the interrupted stage marked.
+      EXPECT_NE(stopped.err.find("--resume " + dir), std::string::npos) << stopped.err;
+      EXPECT_EQ(std::count(stopped.err.begin(), stopped.err.end(), '\n'), 1) << stopped.err;
+      const io::Json s = io::parseJson(readFile(path(dir) / "summary.json"));
+      EXPECT_TRUE(s.at("interrupted").get<bool>());
+      EXPECT_EQ(s.at("stages").back().at("end"), "interrupted");
+      EXPECT_EQ(s.at("stages").size(), cut == "1234:INT" ? 2u : 3u);
+    } else {
+      EXPECT_FALSE(fs::exists(path(dir) / "summary.json"));
+    }
+    const Outcome resumed = shearjam("run --quiet --resume " + dir);
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    expectSameResults(path("whole"), path(dir));
+  }
+}
+
+TEST_F(Cli, SecondSignalStopsAtOnceAndLeavesEveryFileWhole) {
+  ASSERT_EQ(shearjam("run " + kCase + " --out whole").status, 0);
+  const pid_t pid = start("run " + kCase + " --out twice");
+  // Wait for the first periodic checkpoint, then two signals in a row.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (readFile(path("twice") / "checkpoint.json").find("\"steps\":200") != std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(pid, SIGINT);
+  ::kill(pid, SIGINT);
+  const int status = finish(pid);
+  EXPECT_TRUE((WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) || (WIFEXITED(status) && WEXITSTATUS(status) == 130))
+      << status;
+  // Every file is complete (written atomically), and the run resumes to the uninterrupted result.
+  EXPECT_NO_THROW(io::parseJson(readFile(path("twice") / "checkpoint.json")));
+  EXPECT_NO_THROW(io::parseJson(readFile(path("twice") / "run.json")));
+  EXPECT_NO_THROW(io::readTsv(path("twice") / "timeseries.tsv"));
+  const Outcome resumed = shearjam("run --quiet --resume twice");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  expectSameResults(path("whole"), path("twice"));
+}
+
+TEST_F(Cli, ResumingAFinishedRunChangesNothing) {
+  ASSERT_EQ(shearjam("run " + kCase + " --set protocol.stage=1 --out done").status, 0);
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::recursive_directory_iterator(path("done")))
+    if (e.is_regular_file()) before[e.path().string()] = readFile(e.path());
+  const Outcome o = shearjam("run --resume done");
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.err.find("finished"), std::string::npos) << o.err;
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::recursive_directory_iterator(path("done")))
+    if (e.is_regular_file()) after[e.path().string()] = readFile(e.path());
+  EXPECT_TRUE(before == after);
+}
+
+TEST_F(Cli, AFolderHoldsOneRun) {
+  const std::string shortRun = "run --quiet --set system.particles=16 --set protocol.stage=1 --set protocol.max_strain=0.002 ";
+  ASSERT_EQ(shearjam(shortRun + "--out r").status, 0);
+  const std::string summary = readFile(path("r") / "summary.json");
+  // A second run into it is refused, saying what is there and how to go on; nothing is touched.
+  Outcome o = shearjam(shortRun + "--set system.seed=2 --out r");
+  EXPECT_EQ(o.status, 2);
+  for (const char* f : {"holds a run", "run.json", "--resume r", "--overwrite"})
+    EXPECT_NE(o.err.find(f), std::string::npos) << f << " not in " << o.err;
+  EXPECT_EQ(readFile(path("r") / "summary.json"), summary);
+  // A refused --overwrite (bad input) leaves the old run alone too.
+  o = shearjam(shortRun + "--set system.particles=many --overwrite --out r");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(readFile(path("r") / "summary.json"), summary);
+  // --overwrite removes the old run's files (a stale failure and snapshot here), and only those.
+  writeFile(path("r") / "failure.json", "{}");
+  writeFile(path("r") / "snapshots" / "9999_stale.xyz", "stale");
+  writeFile(path("r") / "notes.txt", "mine");
+  o = shearjam(shortRun + "--set system.seed=2 --overwrite --out r");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_FALSE(fs::exists(path("r") / "failure.json"));
+  EXPECT_FALSE(fs::exists(path("r") / "snapshots" / "9999_stale.xyz"));
+  EXPECT_EQ(readFile(path("r") / "notes.txt"), "mine");
+  EXPECT_NE(readFile(path("r") / "summary.json"), summary);
+  // Which folder was meant?
+  o = shearjam(shortRun + "--out a --out b");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("--out given twice"), std::string::npos) << o.err;
+}
+
+}  // namespace
+}  // namespace shearjam
