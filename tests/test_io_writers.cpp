@@ -185,7 +185,7 @@ TEST(Json, SyntaxErrorsAreInputErrorsNamingTheSourceAndPosition) {
     EXPECT_CONTAINS(e.what(), "line 2, column 14");
   }
   for (const char* bad : {"", "[1,]", "{\"a\" 1}", "01", "1.", "+1", "\"unterminated", "tru", "[1] 2", "\"\\x\"",
-                          "{'a':1}", "nan"})
+                          "{'a':1}", "nan", "1e999"})
     EXPECT_THROW(parseJson(bad), shearjam::InputError) << bad;
   // Deep nesting is read without recursion: no stack overflow on hostile input.
   EXPECT_NO_THROW(parseJson(std::string(100000, '[') + std::string(100000, ']')));

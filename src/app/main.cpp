@@ -1,5 +1,6 @@
 // shearjam: stress-controlled simulations of dense non-Brownian suspensions. Dispatches to the
 // subcommands and turns errors into one clear line and an exit status.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -26,6 +27,9 @@ const char* const kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) a write should fail with EFBIG, reported like a full disk,
+  // not kill the process with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);

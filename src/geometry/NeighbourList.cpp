@@ -34,9 +34,18 @@ std::vector<PairIndex> NeighbourList::bruteForce(const std::vector<Vec2>& x, Rea
 }
 
 std::vector<PairIndex> NeighbourList::cellSearch(const std::vector<Vec2>& x, Real strain) const {
-  const int nx = static_cast<int>(box_.lx() / maxListDistance_);
-  const int ny = static_cast<int>(box_.ly() / maxListDistance_);
-  if (nx < 3 || ny < 3) return bruteForce(x, strain);
+  // Cells at least one list distance wide, but no more cells than a few per particle: in a
+  // dilute box (a configuration file's box may be huge) more cells only cost memory, and their
+  // count would overflow an int.
+  Real cx = box_.lx() / maxListDistance_, cy = box_.ly() / maxListDistance_;
+  const Real maxCells = 4.0 * static_cast<Real>(x.size()) + 64;
+  if (cx * cy > maxCells) {
+    const Real shrink = std::sqrt(maxCells / (cx * cy));
+    cx *= shrink;
+    cy *= shrink;
+  }
+  if (!(cx >= 3 && cy >= 3)) return bruteForce(x, strain);
+  const int nx = static_cast<int>(cx), ny = static_cast<int>(cy);
   const Real wx = box_.lx() / nx, wy = box_.ly() / ny;
   const int n = static_cast<int>(x.size());
 

@@ -13,9 +13,9 @@ std::string jsonMessage(const nlohmann::json::exception& e) {
 Json parseJson(std::string_view text, std::string_view sourceName) {
   try {
     return Json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    // The message reads "syntax error while parsing value - invalid literal; last read: ...",
-    // with "at line L, column C" where nlohmann knows it.
+  } catch (const nlohmann::json::exception& e) {
+    // A syntax error (parse_error: "... at line L, column C: syntax error ...") or a number beyond
+    // the range of double (out_of_range 406: "number overflow parsing '1e999'").
     throw InputError(std::string(sourceName) + ": not valid JSON: " + jsonMessage(e));
   }
 }
