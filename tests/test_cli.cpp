@@ -116,6 +116,18 @@ TEST_F(Cli, UnknownOptionIsRefused) {
   EXPECT_NE(o.err.find("unknown command"), std::string::npos) << o.err;
 }
 
+TEST_F(Cli, ControlCharactersInAMessageAreShownEscaped) {
+  const std::string f = caseFile(std::string("[system]\nparticles = 1") + '\0' + "6x\n");
+  expectRefused("run " + quoted(f), {"[system] particles", "\\06x"});
+}
+
+TEST_F(Cli, AnalyseOfAFileSaysItWantsAFolder) {
+  writeFile(path("case.ini"), "[system]\n");
+  const Outcome o = shearjam("analyse case.ini");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("not a run folder"), std::string::npos) << o.err;
+}
+
 TEST_F(Cli, EveryProblemOfAFileIsReportedAtOnce) {
   const std::string f = caseFile("[system]\nparticles = many\narea_fraction = 1.5\n[contact]\nnormal_stifness = 1\n");
   expectRefused("run " + quoted(f), {"[system] particles", "[system] area_fraction", "[contact] normal_stifness"});

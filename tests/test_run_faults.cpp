@@ -67,6 +67,11 @@ TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
     ASSERT_EQ(resumed.status, 0) << resumed.err;
     expectSameResults(path("whole"), path(dir));
   }
+  // Stopped twice, resumed twice.
+  ASSERT_EQ(shearjam("run " + kCase + " --raise-after-steps 555:KILL --out again").status, 137);
+  ASSERT_EQ(shearjam("run --quiet --resume again --raise-after-steps 1900:INT").status, 130);
+  ASSERT_EQ(shearjam("run --quiet --resume again").status, 0);
+  expectSameResults(path("whole"), path("again"));
 }
 
 TEST_F(Cli, SecondSignalStopsAtOnceAndLeavesEveryFileWhole) {

@@ -17,13 +17,17 @@
 namespace shearjam::app {
 
 int analyseCommand(const std::vector<std::string>& args) {
-  const CommandLine cl = parseCommandLine(args, {});
+  CommandLine cl = parseCommandLine(args, {});
+  // analyse takes a folder; a name ending in .ini is not a case here.
+  if (cl.caseFile) cl.positional.insert(cl.positional.begin(), *cl.caseFile);
   if (cl.help || cl.positional.size() != 1) {
     std::fputs("usage: shearjam analyse DIR\nRecomputes Z (rattlers removed) for every snapshot of a run and writes DIR/analysis.json.\n",
                cl.help ? stdout : stderr);
     return cl.help ? 0 : 2;
   }
   const std::filesystem::path dir = cl.positional[0];
+  if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir))
+    throw InputError(dir.string() + ": a file, not a run folder: shearjam analyse DIR takes the folder of a run");
   const std::filesystem::path runJson = dir / "run.json";
   if (!std::filesystem::exists(runJson)) throw InputError(dir.string() + ": not a shearjam run (no run.json)");
   const io::Json run = io::readJsonFile(runJson, "run record");

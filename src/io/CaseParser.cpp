@@ -141,7 +141,7 @@ std::vector<Assignment> commandLineAssignments(const std::vector<std::string>& o
     const std::string_view name = trimBlanks(std::string_view(text).substr(0, equals));
     const std::size_t dot = name.rfind('.');
     if (equals == std::string::npos || dot == std::string_view::npos || dot == 0 || dot + 1 == name.size()) {
-      problems.about(a, inQuotes(text) + ": expected section.key=value (e.g. contact.kn=1e4), got " +
+      problems.about(a, inQuotes(text) + ": expected section.key=value (e.g. contact.normal_stiffness=1e4), got " +
                             (equals == std::string::npos ? "no '='" : "no section.key before '='"));
       continue;
     }
