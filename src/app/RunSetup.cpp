@@ -53,6 +53,11 @@ RunSetup setupFromCase(const io::Case& c) {
 
 namespace {
 
+// Where a value came from, for messages: the case file (or "default case"), or --set.
+std::string origin(const io::Case& c, const char* section, const char* key) {
+  return c.source(section, key) == io::ValueSource::CommandLine ? std::string("--set") : c.sourceName();
+}
+
 // Keys of [system] that a configuration file decides, and whether a given value disagrees with it.
 void warnAboutOverriddenKeys(const io::Case& c, bool caseIsDefault, const std::string& file,
                              InitialConfiguration& init, std::size_t particles) {
@@ -61,7 +66,7 @@ void warnAboutOverriddenKeys(const io::Case& c, bool caseIsDefault, const std::s
     return c.source("system", key) == io::ValueSource::CommandLine || !caseIsDefault;
   };
   const auto warn = [&](const char* key, const std::string& used) {
-    return c.sourceName() + ": [system] " + key + " = " + c.string("system", key) + " is not used: the configuration file " +
+    return origin(c, "system", key) + ": [system] " + key + " = " + c.string("system", key) + " is not used: the configuration file " +
            file + " has " + used;
   };
   std::vector<std::string>& warnings = init.warnings;
@@ -97,10 +102,11 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, b
     try {
       d = io::readConfiguration(file);
     } catch (const InputError& e) {
-      throw InputError(c.sourceName() + ": [system] configuration: " + e.what());
+      throw InputError(origin(c, "system", "configuration") + ": [system] configuration: " + e.what());
     }
     if (d.radius.empty())
-      throw InputError(c.sourceName() + ": [system] configuration: " + file + ": expected at least one particle");
+      throw InputError(origin(c, "system", "configuration") + ": [system] configuration: " + file +
+                       ": expected at least one particle");
     const auto describe = [&](int i) {
       return "particle " + std::to_string(i) + " (" + file + " line " + std::to_string(configurationLine(i)) + ")";
     };
@@ -108,7 +114,7 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, b
     try {
       facts = checkConfiguration(d.position, d.radius, d.Lx, d.Ly, d.strain, describe);
     } catch (const InputError& e) {
-      throw InputError(c.sourceName() + ": [system] configuration: " + e.what());
+      throw InputError(origin(c, "system", "configuration") + ": [system] configuration: " + e.what());
     }
     scene.lx = d.Lx;
     scene.ly = d.Ly;
@@ -141,14 +147,14 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, b
     facts = checkConfiguration(packing.position, packing.radius, packing.lx, packing.ly, 0,
                                [](int i) { return "particle " + std::to_string(i); });
   } catch (const InputError& e) {
-    throw InputError(c.sourceName() + ": [system] area_fraction = " + c.string("system", "area_fraction") +
+    throw InputError(origin(c, "system", "area_fraction") + ": [system] area_fraction = " + c.string("system", "area_fraction") +
                      ": the random packing could not be relaxed: " + e.what());
   }
   init.maxOverlap = facts.maxOverlap;
   init.areaFraction = facts.areaFraction;
   init.sizeRatio = facts.sizeRatio;
   for (const std::string& w : facts.warnings)
-    init.warnings.push_back(c.sourceName() + ": [system] area_fraction = " + c.string("system", "area_fraction") +
+    init.warnings.push_back(origin(c, "system", "area_fraction") + ": [system] area_fraction = " + c.string("system", "area_fraction") +
                             ": the relaxed random packing still has large overlaps: " + w);
   return init;
 }
