@@ -28,6 +28,8 @@ ConfigurationFacts checkConfiguration(const std::vector<Vec2>& position, const s
     for (int j = i + 1; j < n; ++j) {
       const Real ai = radius[i], aj = radius[j];
       const Real distance = norm(box.separation(position[i], position[j], strain).r);
+      const Real overlap = ai + aj - distance;
+      if (overlap <= 0) continue;  // the common case: nothing more to do for this pair
       std::ostringstream why;
       why.precision(6);
       if (distance < kCoincidentDistance * 0.5 * (ai + aj)) {
@@ -35,8 +37,6 @@ ConfigurationFacts checkConfiguration(const std::vector<Vec2>& position, const s
             << "): remove one of them";
         throw InputError(why.str());
       }
-      const Real overlap = ai + aj - distance;
-      if (overlap <= 0) continue;
       facts.maxOverlap = std::max(facts.maxOverlap, overlap);
       const Real relative = overlap / std::min(ai, aj);
       if (relative > kRefusedOverlap) {
