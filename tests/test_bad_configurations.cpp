@@ -11,7 +11,7 @@ namespace {
 
 using namespace shearjam::testing;
 
-class Configurations : public Cli {
+class BadConfigurations : public Cli {
  protected:
   // 16 discs (radii 1 and 1.4) on a 4 x 4 grid of spacing 5 in a 20 x 20 box, far apart, with
   // particle `moved` put at `to`.
@@ -42,7 +42,7 @@ class Configurations : public Cli {
 
 const std::string kShort = "--set protocol.stage=1 --set protocol.max_strain=0.001 ";
 
-TEST_F(Configurations, CoincidentCentresAreRefusedWithFileAndLines) {
+TEST_F(BadConfigurations, CoincidentCentresAreRefusedWithFileAndLines) {
   const Vec2 x3 = start().position[3];
   const std::string f = configuration("same.conf", 7, x3);
   expectRefused("run " + kShort + "--set system.configuration=" + f,
@@ -53,7 +53,7 @@ TEST_F(Configurations, CoincidentCentresAreRefusedWithFileAndLines) {
   expectRefused("run " + kShort + "--set system.configuration=" + g, {"near.conf line 9", "near.conf line 13"});
 }
 
-TEST_F(Configurations, DeepOverlapsAreRefusedModerateOnesWarned) {
+TEST_F(BadConfigurations, DeepOverlapsAreRefusedModerateOnesWarned) {
   const io::ConfigurationData d = start();
   const Vec2 x3 = d.position[3];
   const double contact = d.radius[3] + d.radius[7], smaller = std::min(d.radius[3], d.radius[7]);
@@ -70,7 +70,7 @@ TEST_F(Configurations, DeepOverlapsAreRefusedModerateOnesWarned) {
   EXPECT_NEAR(run.at("initial_max_overlap").get<double>(), 0.1 * smaller, 1e-9);
 }
 
-TEST_F(Configurations, RunJsonRecordsWhatTheConfigurationUsedAndOverriddenKeysAreWarned) {
+TEST_F(BadConfigurations, RunJsonRecordsWhatTheConfigurationUsedAndOverriddenKeysAreWarned) {
   const std::string f = configuration("c.conf");
   const std::string ini = "[system]\nparticles = 1000\narea_fraction = 0.8\nconfiguration = " + f + "\n" +
                           "[protocol]\nstage = 1\nmax_strain = 0.001\n";
@@ -86,7 +86,7 @@ TEST_F(Configurations, RunJsonRecordsWhatTheConfigurationUsedAndOverriddenKeysAr
   EXPECT_FALSE(run.contains("seed")) << "the seed is not used with a configuration file";
 }
 
-TEST_F(Configurations, BoxTooSmallNamesTheKeysAndLeavesNoFolder) {
+TEST_F(BadConfigurations, BoxTooSmallNamesTheKeysAndLeavesNoFolder) {
   expectRefused("run --set system.particles=4 " + kShort, {"[system] particles / size_ratio / skin", "box too small"});
   expectRefused("run --set system.particles=16 --set system.skin=3 " + kShort, {"[system] particles / size_ratio / skin"});
 }
