@@ -5,4 +5,5 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)" --target shearjam
-./build/shearjam run --out out "$@"
+# --overwrite: running the script again replaces the previous default run in ./out.
+./build/shearjam run --out out --overwrite "$@"
