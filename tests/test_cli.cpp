@@ -25,91 +25,12 @@
 #include "shearjam/io/ConfigurationFile.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/io/TsvTable.hpp"
+#include "CliHarness.hpp"
 
 namespace shearjam {
 namespace {
 
-namespace fs = std::filesystem;
-
-// The source tree: SHEARJAM_REFERENCE_DIR is <source>/tests/data.
-fs::path sourceDir() { return fs::path(SHEARJAM_REFERENCE_DIR).parent_path().parent_path(); }
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeFile(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-// Single quotes for the shell.
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct Outcome {
-  int status = -1;  // the exit status; -1 if the process did not exit normally
-  std::string out, err;
-};
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("shearjam_cli_" + std::string(info->name()) + "_" +
-                                        std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    if (!HasFailure()) fs::remove_all(dir_, ignored);  // kept for inspection after a failure
-  }
-
-  // Runs `shearjam ARGS` in the test's directory with stdout and stderr captured to files.
-  Outcome shearjam(const std::string& args) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = "cd " + quoted(dir_.string()) + " && " + quoted(SHEARJAM_BINARY) + " " + args +
-                                " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-    const int raw = std::system(command.c_str());
-    Outcome o;
-    o.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    o.out = readFile(out);
-    o.err = readFile(err);
-    fs::remove(out);
-    fs::remove(err);
-    return o;
-  }
-
-  fs::path path(const std::string& name) const { return dir_ / name; }
-
-  // A bad input: exit status 2, every expected fragment in the message, and no work done (the
-  // output folder not created, or at least left empty; no run.json in any case).
-  void expectRefused(const std::string& args, const std::vector<std::string>& fragments) const {
-    SCOPED_TRACE("shearjam " + args);
-    const Outcome o = shearjam(args + " --out out");
-    EXPECT_EQ(o.status, 2) << o.err;
-    for (const std::string& f : fragments) EXPECT_NE(o.err.find(f), std::string::npos) << "no \"" << f << "\" in: " << o.err;
-    EXPECT_NE(o.err.find("error"), std::string::npos) << o.err;
-    EXPECT_FALSE(fs::exists(path("out") / "run.json"));
-    EXPECT_TRUE(!fs::exists(path("out")) || fs::is_empty(path("out"))) << "output written for a bad input";
-  }
-
-  // A case file holding `text`, named by its absolute path (so messages can be matched against it).
-  std::string caseFile(const std::string& text, const std::string& name = "case.ini") const {
-    writeFile(path(name), text);
-    return path(name).string();
-  }
-
-  fs::path dir_;
-};
+using namespace shearjam::testing;
 
 // ------------------------------------------------------------------------------------------------
 // Bad input
@@ -195,6 +116,18 @@ TEST_F(Cli, UnknownOptionIsRefused) {
   EXPECT_NE(o.err.find("unknown command"), std::string::npos) << o.err;
 }
 
+TEST_F(Cli, ControlCharactersInAMessageAreShownEscaped) {
+  const std::string f = caseFile(std::string("[system]\nparticles = 1") + '\0' + "6x\n");
+  expectRefused("run " + quoted(f), {"[system] particles", "\\06x"});
+}
+
+TEST_F(Cli, AnalyseOfAFileSaysItWantsAFolder) {
+  writeFile(path("case.ini"), "[system]\n");
+  const Outcome o = shearjam("analyse case.ini");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find("not a run folder"), std::string::npos) << o.err;
+}
+
 TEST_F(Cli, EveryProblemOfAFileIsReportedAtOnce) {
   const std::string f = caseFile("[system]\nparticles = many\narea_fraction = 1.5\n[contact]\nnormal_stifness = 1\n");
   expectRefused("run " + quoted(f), {"[system] particles", "[system] area_fraction", "[contact] normal_stifness"});
@@ -234,8 +167,8 @@ TEST_F(Cli, CaseFileDocumentationIsUpToDate) {
 // ------------------------------------------------------------------------------------------------
 // generate, run, analyse
 
-void expectMember(const io::JsonValue& object, const std::string& key, const std::string& where) {
-  EXPECT_NE(object.find(key), nullptr) << where << " has no \"" << key << "\"";
+void expectMember(const io::Json& object, const std::string& key, const std::string& where) {
+  EXPECT_TRUE(object.contains(key)) << where << " has no \"" << key << "\"";
 }
 
 std::vector<std::string> hiddenFiles(const fs::path& dir) {
@@ -273,26 +206,26 @@ TEST_F(Cli, GenerateThenRunWritesEveryOutput) {
   }
 
   ASSERT_TRUE(fs::exists(run / "run.json"));
-  const io::JsonValue runJson = io::parseJson(readFile(run / "run.json"), "run.json");
-  EXPECT_EQ(runJson.at("particles").asNumber(), 32);
+  const io::Json runJson = io::parseJson(readFile(run / "run.json"), "run.json");
+  EXPECT_EQ(runJson.at("particles").get<double>(), 32);
 
   // summary.json
   ASSERT_TRUE(fs::exists(run / "summary.json"));
-  const io::JsonValue summary = io::parseJson(readFile(run / "summary.json"), "summary.json");
-  const io::JsonValue& stages = summary.at("stages");
-  ASSERT_TRUE(stages.isArray());
+  const io::Json summary = io::parseJson(readFile(run / "summary.json"), "summary.json");
+  const io::Json& stages = summary.at("stages");
+  ASSERT_TRUE(stages.is_array());
   ASSERT_EQ(stages.size(), 1u);
-  const io::JsonValue& s0 = stages[0];
+  const io::Json& s0 = stages[0];
   for (const char* key : {"stress", "jammed", "strain", "Z", "Z_min", "sigma_xy_over_P", "rattlers", "max_overlap"})
     expectMember(s0, key, "stages[0]");
-  EXPECT_EQ(s0.at("stress").asNumber(), 1);
-  EXPECT_LE(std::abs(s0.at("strain").asNumber()), 0.05 + 1e-9);
-  if (!s0.at("jammed").asBoolean()) {
-    EXPECT_NEAR(s0.at("strain").asNumber(), 0.05, 1e-6);  // the strain limit
+  EXPECT_EQ(s0.at("stress").get<double>(), 1);
+  EXPECT_LE(std::abs(s0.at("strain").get<double>()), 0.05 + 1e-9);
+  if (!s0.at("jammed").get<bool>()) {
+    EXPECT_NEAR(s0.at("strain").get<double>(), 0.05, 1e-6);  // the strain limit
   }
   expectMember(summary.at("solver"), "steps", "solver");
   expectMember(summary.at("solver"), "factorizations", "solver");
-  EXPECT_GT(summary.at("solver").at("steps").asNumber(), 0);
+  EXPECT_GT(summary.at("solver").at("steps").get<double>(), 0);
   expectMember(summary, "wall_seconds", "summary");
   expectMember(summary, "peak_rss_mb", "summary");
 
@@ -328,47 +261,44 @@ TEST_F(Cli, GenerateThenRunWritesEveryOutput) {
                           "stressed_particles", "stressed_contacts", "orientation_histogram", "stage_end_snapshot"})
     expectMember(s0, key, "stages[0]");
   // The time average of gdot is the stage's strain over its duration, whatever the sampling.
-  EXPECT_NEAR(s0.at("shear_rate_time_average").asNumber(), s0.at("strain").asNumber() / s0.at("duration").asNumber(),
-              1e-8 * std::abs(s0.at("strain").asNumber() / s0.at("duration").asNumber()));
-  EXPECT_GE(s0.at("Z_min_sampled").asNumber(), s0.at("Z_min").asNumber());  // Z_min looks at every step
-  const io::JsonValue& histogram = s0.at("orientation_histogram");
+  EXPECT_NEAR(s0.at("shear_rate_time_average").get<double>(), s0.at("strain").get<double>() / s0.at("duration").get<double>(),
+              1e-8 * std::abs(s0.at("strain").get<double>() / s0.at("duration").get<double>()));
+  EXPECT_GE(s0.at("Z_min_sampled").get<double>(), s0.at("Z_min").get<double>());  // Z_min looks at every step
+  const io::Json& histogram = s0.at("orientation_histogram");
   ASSERT_EQ(histogram.size(), 36u);
   double histogramTotal = 0;
-  for (std::size_t k = 0; k < histogram.size(); ++k) histogramTotal += histogram[k].asNumber();
-  EXPECT_EQ(histogramTotal, s0.at("stressed_contacts").asNumber());
-  EXPECT_GT(s0.at("stressed_particles").asNumber(), 0);
-  EXPECT_LT(s0.at("stressed_particles").asNumber(), 32);
+  for (std::size_t k = 0; k < histogram.size(); ++k) histogramTotal += histogram[k].get<double>();
+  EXPECT_EQ(histogramTotal, s0.at("stressed_contacts").get<double>());
+  EXPECT_GT(s0.at("stressed_particles").get<double>(), 0);
+  EXPECT_LT(s0.at("stressed_particles").get<double>(), 32);
 
   // analyse recomputes the same stage fields from the files of a run whose summary lacks them
   // (a run of an older version): strip them, analyse, and they are back as they were.
   const std::string original = readFile(run / "summary.json");
-  io::JsonValue stripped = io::JsonValue::object(), strippedStages = io::JsonValue::array(), bare = io::JsonValue::object();
-  for (std::size_t k = 0; k < s0.size(); ++k)
-    if (s0.keyAt(k).find("time_average") == std::string::npos && s0.keyAt(k).find("stressed") == std::string::npos &&
-        s0.keyAt(k) != "orientation_histogram" && s0.keyAt(k) != "Z_min_sampled" && s0.keyAt(k) != "stage_end_snapshot")
-      bare.set(s0.keyAt(k), s0[k]);
-  ASSERT_EQ(bare.find("orientation_histogram"), nullptr);
-  strippedStages.append(bare);
-  for (std::size_t k = 0; k < summary.size(); ++k)
-    stripped.set(summary.keyAt(k), summary.keyAt(k) == "stages" ? strippedStages : summary[k]);
-  writeFile(run / "summary.json", stripped.dump(1));
+  io::Json stripped = summary;
+  io::Json& bare = stripped.at("stages")[0];
+  for (const char* key : {"Z_time_average", "sigma_xy_over_P_time_average", "shear_rate_time_average", "Z_min_sampled",
+                          "stressed_particles", "stressed_contacts", "orientation_histogram", "stage_end_snapshot"})
+    bare.erase(key);
+  ASSERT_FALSE(bare.contains("orientation_histogram"));
+  writeFile(run / "summary.json", io::dumpJson(stripped, 1));
   o = shearjam("analyse run");
   EXPECT_EQ(o.status, 0) << o.err;
   EXPECT_EQ(readFile(run / "summary.json"), original);
   ASSERT_TRUE(fs::exists(run / "analysis.json"));
-  const io::JsonValue analysis = io::parseJson(readFile(run / "analysis.json"), "analysis.json");
-  EXPECT_EQ(analysis.at("min_contacts").asNumber(), 2);
+  const io::Json analysis = io::parseJson(readFile(run / "analysis.json"), "analysis.json");
+  EXPECT_EQ(analysis.at("min_contacts").get<double>(), 2);
   EXPECT_EQ(analysis.at("snapshots").size(), static_cast<std::size_t>(contacts));
   ASSERT_EQ(analysis.at("stages").size(), 1u);
   EXPECT_EQ(analysis.at("stages")[0].at("orientation_histogram"), histogram);
   // The last snapshot is the stage end: its Z is the summary's.
-  const io::JsonValue& snaps = analysis.at("snapshots");
-  EXPECT_NEAR(snaps[snaps.size() - 1].at("Z").asNumber(), s0.at("Z").asNumber(), 1e-12);
+  const io::Json& snaps = analysis.at("snapshots");
+  EXPECT_NEAR(snaps[snaps.size() - 1].at("Z").get<double>(), s0.at("Z").get<double>(), 1e-12);
   EXPECT_EQ(hiddenFiles(run), std::vector<std::string>{});
   // Another rattler rule is an option; a bad value is refused.
   o = shearjam("analyse run --min-contacts 3");
   EXPECT_EQ(o.status, 0) << o.err;
-  EXPECT_EQ(io::parseJson(readFile(run / "analysis.json")).at("min_contacts").asNumber(), 3);
+  EXPECT_EQ(io::parseJson(readFile(run / "analysis.json")).at("min_contacts").get<double>(), 3);
   o = shearjam("analyse run --min-contacts two");
   EXPECT_EQ(o.status, 2);
   EXPECT_NE(o.err.find("--min-contacts"), std::string::npos) << o.err;
@@ -392,11 +322,11 @@ TEST_F(Cli, RunJsonRecordsTheInitialStateAndTheCaseSource) {
   const std::string quick = " --set system.particles=32 --set protocol.stage=1 --set protocol.max_strain=0.005 --quiet";
   Outcome o = shearjam("run --set system.area_fraction=0.75" + quick + " --out below");
   ASSERT_EQ(o.status, 0) << o.err;
-  const io::JsonValue below = io::parseJson(readFile(path("below") / "run.json"));
-  EXPECT_EQ(below.at("initial_state").asString(), "contact_free");
-  EXPECT_GE(below.at("initial_min_gap").asNumber(), 0.01);  // system.min_gap's default
-  EXPECT_EQ(below.at("initial_max_overlap").asNumber(), 0);
-  EXPECT_EQ(below.at("case_source").asString(), "default case");
+  const io::Json below = io::parseJson(readFile(path("below") / "run.json"));
+  EXPECT_EQ(below.at("initial_state").get<std::string>(), "contact_free");
+  EXPECT_GE(below.at("initial_min_gap").get<double>(), 0.01);  // system.min_gap's default
+  EXPECT_EQ(below.at("initial_max_overlap").get<double>(), 0);
+  EXPECT_EQ(below.at("case_source").get<std::string>(), "default case");
   const io::TsvData t = io::readTsv(path("below") / "timeseries.tsv");
   ASSERT_FALSE(t.rows.empty());
   EXPECT_EQ(t.column("time")[0], 0);
@@ -406,11 +336,11 @@ TEST_F(Cli, RunJsonRecordsTheInitialStateAndTheCaseSource) {
   const std::string f = caseFile("[system]\narea_fraction = 0.87\n");
   o = shearjam("run " + quoted(f) + quick + " --out above");
   ASSERT_EQ(o.status, 0) << o.err;
-  const io::JsonValue above = io::parseJson(readFile(path("above") / "run.json"));
-  EXPECT_EQ(above.at("initial_state").asString(), "minimum_overlap");
-  EXPECT_LT(above.at("initial_min_gap").asNumber(), 0);
-  EXPECT_DOUBLE_EQ(above.at("initial_max_overlap").asNumber(), -above.at("initial_min_gap").asNumber());
-  EXPECT_EQ(above.at("case_source").asString(), f);
+  const io::Json above = io::parseJson(readFile(path("above") / "run.json"));
+  EXPECT_EQ(above.at("initial_state").get<std::string>(), "minimum_overlap");
+  EXPECT_LT(above.at("initial_min_gap").get<double>(), 0);
+  EXPECT_DOUBLE_EQ(above.at("initial_max_overlap").get<double>(), -above.at("initial_min_gap").get<double>());
+  EXPECT_EQ(above.at("case_source").get<std::string>(), f);
 }
 
 TEST_F(Cli, SameSeedGivesIdenticalStages) {
@@ -420,8 +350,8 @@ TEST_F(Cli, SameSeedGivesIdenticalStages) {
   ASSERT_EQ(o.status, 0) << o.err;
   o = shearjam(args + "--out b");
   ASSERT_EQ(o.status, 0) << o.err;
-  const io::JsonValue a = io::parseJson(readFile(path("a") / "summary.json"), "a/summary.json");
-  const io::JsonValue b = io::parseJson(readFile(path("b") / "summary.json"), "b/summary.json");
+  const io::Json a = io::parseJson(readFile(path("a") / "summary.json"), "a/summary.json");
+  const io::Json b = io::parseJson(readFile(path("b") / "summary.json"), "b/summary.json");
   ASSERT_EQ(a.at("stages").size(), 2u);
   EXPECT_TRUE(a.at("stages") == b.at("stages")) << a.at("stages").dump(1) << "\n" << b.at("stages").dump(1);
   EXPECT_EQ(a.at("stages").dump(1), b.at("stages").dump(1));
@@ -497,46 +427,6 @@ TEST_F(Cli, ShippedCaseFilesRun) {
 }
 
 
-// A run killed mid-way (here: exiting like a killed process after 700 steps, in the reversal
-// stage) and resumed from its checkpoint ends with the same summary as an uninterrupted run, up to
-// the integrator restart at the checkpoint (CVODE's history is not part of the checkpoint).
-// Disabled on this branch: resuming restarts CVODE without its history, and with the corrected
-// stress scale the resumed stage 3 ends 3 % away in strain from the uninterrupted run. Exact
-// (bitwise) resume, with a checkpoint that is an integrator restart in the uninterrupted run too,
-// is the subject of the interruption issue and replaces this test.
-TEST_F(Cli, DISABLED_KilledRunResumesToTheSameSummary) {
-  // A tight tolerance, so that the restart at the checkpoint perturbs the trajectory little.
-  const std::string common = "run --quiet --set system.particles=64 --set system.area_fraction=0.82 --set integrator.rtol=1e-6";
-  ASSERT_EQ(shearjam(common + " --out whole").status, 0);
-  const Outcome killed = shearjam(common + " --set output.checkpoint_seconds=1e-9 --abort-after-steps 700 --out cut");
-  ASSERT_EQ(killed.status, 137) << killed.err;
-  ASSERT_FALSE(fs::exists(path("cut") / "summary.json"));
-  ASSERT_TRUE(fs::exists(path("cut") / "checkpoint.json"));
-  const Outcome resumed = shearjam("run --quiet --resume cut");
-  ASSERT_EQ(resumed.status, 0) << resumed.err;
-  const io::JsonValue a = io::parseJson(readFile(path("whole") / "summary.json")).at("stages");
-  const io::JsonValue b = io::parseJson(readFile(path("cut") / "summary.json")).at("stages");
-  ASSERT_EQ(a.size(), 3u);
-  ASSERT_EQ(b.size(), a.size());
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    SCOPED_TRACE("stage " + std::to_string(k));
-    EXPECT_EQ(a[k].at("jammed").asBoolean(), b[k].at("jammed").asBoolean());
-    // Restarting CVODE moves the jamming point within the integration tolerance: measured 1e-3
-    // relative on the strain here, and at most one contact in Z.
-    EXPECT_NEAR(b[k].at("strain").asNumber(), a[k].at("strain").asNumber(), 5e-3 * std::abs(a[k].at("strain").asNumber()));
-    EXPECT_NEAR(b[k].at("Z").asNumber(), a[k].at("Z").asNumber(), 2.0 * 2 / 50);
-  }
-  // The first stage ended before the cut: it is carried over exactly.
-  EXPECT_EQ(a[0], b[0]);
-  // The solver counters are the whole run's: the 1800 steps before the kill are in them.
-  const auto steps = [&](const char* dir) {
-    return io::parseJson(readFile(path(dir) / "summary.json")).at("solver").at("steps").asNumber();
-  };
-  EXPECT_GT(steps("cut"), 1800);
-  EXPECT_NEAR(steps("cut"), steps("whole"), 0.2 * steps("whole"));
-}
-
-
 // A numerical failure (here the step budget running out) writes a diagnostic and the last good
 // state, keeps the time series so far, exits with status 3 and leaves no partial file.
 TEST_F(Cli, NumericalFailureWritesDiagnosticAndLastGoodState) {
@@ -544,12 +434,12 @@ TEST_F(Cli, NumericalFailureWritesDiagnosticAndLastGoodState) {
                              "--set integrator.max_steps=40 --out out");
   EXPECT_EQ(o.status, 3) << o.err;
   EXPECT_NE(o.err.find("integrator.max_steps"), std::string::npos) << o.err;
-  const io::JsonValue f = io::parseJson(readFile(path("out") / "failure.json"));
-  EXPECT_NE(f.at("error").asString().find("step budget"), std::string::npos);
-  EXPECT_GT(f.at("time").asNumber(), 0);
-  EXPECT_EQ(f.at("stage").asNumber(), 0);
-  EXPECT_TRUE(f.find("strain") && f.find("worst_particle"));
-  EXPECT_TRUE(f.at("finished_stages").isArray());
+  const io::Json f = io::parseJson(readFile(path("out") / "failure.json"));
+  EXPECT_NE(f.at("error").get<std::string>().find("step budget"), std::string::npos);
+  EXPECT_GT(f.at("time").get<double>(), 0);
+  EXPECT_EQ(f.at("stage").get<double>(), 0);
+  EXPECT_TRUE(f.contains("strain") && f.contains("worst_particle"));
+  EXPECT_TRUE(f.at("finished_stages").is_array());
   EXPECT_TRUE(fs::exists(path("out") / "checkpoint.json"));
   EXPECT_TRUE(fs::exists(path("out") / "last_good.conf"));
   EXPECT_TRUE(fs::exists(path("out") / "timeseries.tsv"));

@@ -19,7 +19,7 @@ JamConfirmation::Verdict feed(JamConfirmation& c, Real (*gdot)(Real), Real dt, i
   for (int k = 1; k <= steps; ++k) {
     const Real t = k * dt;
     const bool below = std::abs(gdot(t)) < kRateThreshold;
-    last = c.observe(t, below, below && !wasBelow);
+    last = c.observe(1.0, t, below, below && !wasBelow);
     wasBelow = below;
     if (last == JamConfirmation::Verdict::Confirmed) break;
   }
@@ -33,15 +33,15 @@ Real flickering(Real t) { return 7.8e-6 * std::sin(2 * M_PI * (t - 0.5) / 4); }
 Real decaying(Real t) { return 1e-3 * std::exp(-2 * t); }
 
 TEST(JamConfirmation, RateCrossingZeroIsNotAJam) {
-  JamConfirmation c(1.0);
+  JamConfirmation c;
   // dt = 0.5 puts a step exactly on the zero at t = 0.5, then 1e-6 away from it.
   const JamConfirmation::Verdict v = feed(c, flickering, 0.5, 40);
   EXPECT_NE(v, JamConfirmation::Verdict::Confirmed);
-  EXPECT_GE(c.unconfirmed(), 2) << "each pass through zero is a rejected candidate";
+  EXPECT_GE(c.unconfirmed, 2) << "each pass through zero is a rejected candidate";
 }
 
 TEST(JamConfirmation, DecayingRateIsConfirmedAfterTheWindow) {
-  JamConfirmation c(1.0);
+  JamConfirmation c;
   const Real dt = 0.1;
   JamConfirmation::Verdict v = JamConfirmation::Verdict::Flowing;
   Real confirmedAt = -1;
@@ -49,7 +49,7 @@ TEST(JamConfirmation, DecayingRateIsConfirmedAfterTheWindow) {
   for (int k = 1; k <= 200 && v != JamConfirmation::Verdict::Confirmed; ++k) {
     const Real t = k * dt;
     const bool below = decaying(t) < kRateThreshold;
-    v = c.observe(t, below, below && !wasBelow);
+    v = c.observe(1.0, t, below, below && !wasBelow);
     wasBelow = below;
     if (v == JamConfirmation::Verdict::Confirmed) confirmedAt = t;
   }
@@ -57,20 +57,20 @@ TEST(JamConfirmation, DecayingRateIsConfirmedAfterTheWindow) {
   const Real crossing = std::log(1e-3 / kRateThreshold) / 2;  // 5.76
   EXPECT_GE(confirmedAt, crossing + 1.0 - 1e-12);
   EXPECT_LT(confirmedAt, crossing + 1.0 + 2 * dt);
-  EXPECT_EQ(c.unconfirmed(), 0);
+  EXPECT_EQ(c.unconfirmed, 0);
 }
 
 TEST(JamConfirmation, NeedsSeveralStepsEvenWhenOneStepCoversTheWindow) {
-  JamConfirmation c(1.0);
-  EXPECT_EQ(c.observe(0, true, true), JamConfirmation::Verdict::Pending);
-  EXPECT_EQ(c.observe(5, true, false), JamConfirmation::Verdict::Pending);
-  EXPECT_EQ(c.observe(10, true, false), JamConfirmation::Verdict::Pending);
-  EXPECT_EQ(c.observe(15, true, false), JamConfirmation::Verdict::Confirmed);
+  JamConfirmation c;
+  EXPECT_EQ(c.observe(1.0, 0, true, true), JamConfirmation::Verdict::Pending);
+  EXPECT_EQ(c.observe(1.0, 5, true, false), JamConfirmation::Verdict::Pending);
+  EXPECT_EQ(c.observe(1.0, 10, true, false), JamConfirmation::Verdict::Pending);
+  EXPECT_EQ(c.observe(1.0, 15, true, false), JamConfirmation::Verdict::Confirmed);
 }
 
 TEST(JamConfirmation, ZeroWindowConfirmsAtOnce) {
-  JamConfirmation c(0);
-  EXPECT_EQ(c.observe(1, true, true), JamConfirmation::Verdict::Confirmed);
+  JamConfirmation c;
+  EXPECT_EQ(c.observe(0, 1, true, true), JamConfirmation::Verdict::Confirmed);
 }
 
 }  // namespace

@@ -84,9 +84,9 @@ TEST_F(Sweep, SmokeSweepRunsResumesAndAggregates) {
     combinations.insert(table[r][column("area_fraction")] + "/" + table[r][column("friction")]);
     // The row is the run's summary.
     const fs::path summary = dir_ / "out" / "runs" / table[r][column("name")] / "summary.json";
-    const shearjam::io::JsonValue s = shearjam::io::parseJson(readFile(summary)).at("stages")[0];
-    EXPECT_EQ(std::stod(table[r][column("strain")]), std::stod(shearjam::io::formatReal(s.at("strain").asNumber(), 10)));
-    EXPECT_EQ(table[r][column("jammed")], s.at("jammed").asBoolean() ? "1" : "0");
+    const shearjam::io::Json s = shearjam::io::parseJson(readFile(summary)).at("stages")[0];
+    EXPECT_EQ(std::stod(table[r][column("strain")]), std::stod(shearjam::io::formatReal(s.at("strain").get<double>(), 10)));
+    EXPECT_EQ(table[r][column("jammed")], s.at("jammed").get<bool>() ? "1" : "0");
     EXPECT_FALSE(table[r][column("Z_time_average")].empty());
   }
   EXPECT_EQ(combinations, (std::set<std::string>{"0.78/inf", "0.78/0.5", "0.82/inf", "0.82/0.5"}));

@@ -9,8 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <utility>
 
 #include "shearjam/analysis/Rattlers.hpp"
 #include "shearjam/app/CommandLine.hpp"
@@ -36,19 +35,7 @@ const char* const kAnalyseHelp =
     "and the contact-orientation histogram of the stage-end state. Writes DIR/analysis.json and adds\n"
     "the stage fields to DIR/summary.json.\n";
 
-io::JsonValue readJsonFile(const fs::path& file) {
-  return io::parseJson(io::readTextFile(file, "JSON file"), file.string());
-}
-
-// A copy of `object` with member `key` replaced.
-io::JsonValue withMember(const io::JsonValue& object, const std::string& key, io::JsonValue value) {
-  io::JsonValue out = io::JsonValue::object();
-  for (std::size_t k = 0; k < object.size(); ++k) out.set(object.keyAt(k), object[k]);
-  out.set(key, std::move(value));
-  return out;
-}
-
-io::JsonValue snapshotCounts(const fs::path& snapshots, int particles, int minContacts) {
+io::Json snapshotCounts(const fs::path& snapshots, int particles, int minContacts) {
   std::vector<fs::path> files;
   const std::string tail = ".contacts.tsv";
   for (const auto& e : fs::directory_iterator(snapshots)) {
@@ -57,7 +44,7 @@ io::JsonValue snapshotCounts(const fs::path& snapshots, int particles, int minCo
       files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
-  io::JsonValue out = io::JsonValue::array();
+  io::Json out = io::Json::array();
   for (const auto& f : files) {
     const io::TsvData t = io::readTsv(f);
     std::vector<PairIndex> contacts;
@@ -68,12 +55,12 @@ io::JsonValue snapshotCounts(const fs::path& snapshots, int particles, int minCo
       contacts.push_back({static_cast<int>(ci[k]), static_cast<int>(cj[k])});
     }
     const ContactCount count = countContacts(particles, contacts, minContacts);
-    io::JsonValue s = io::JsonValue::object();
-    s.set("snapshot", f.filename().string());
-    s.set("contacts", static_cast<double>(contacts.size()));
-    s.set("Z", count.Z);
-    s.set("rattlers", count.rattlers);
-    out.append(s);
+    io::Json s = io::Json::object();
+    s["snapshot"] = f.filename().string();
+    s["contacts"] = contacts.size();
+    s["Z"] = count.Z;
+    s["rattlers"] = count.rattlers;
+    out.push_back(std::move(s));
     std::printf("%s\tZ %.4f\trattlers %d\n", f.filename().c_str(), count.Z, count.rattlers);
   }
   return out;
@@ -81,7 +68,7 @@ io::JsonValue snapshotCounts(const fs::path& snapshots, int particles, int minCo
 
 // The number of stages: summary.json's, or else the time series'.
 int stageCount(const fs::path& dir) {
-  if (fs::exists(dir / "summary.json")) return static_cast<int>(readJsonFile(dir / "summary.json").at("stages").size());
+  if (fs::exists(dir / "summary.json")) return static_cast<int>(io::readJsonFields((dir / "summary.json").string(), [&] { return io::readJsonFile(dir / "summary.json", "summary").at("stages").size(); }));
   if (!fs::exists(dir / "timeseries.tsv")) return 0;
   int n = 0;
   for (double s : io::readTsv(dir / "timeseries.tsv").column("stage")) n = std::max(n, static_cast<int>(s) + 1);
@@ -91,7 +78,9 @@ int stageCount(const fs::path& dir) {
 }  // namespace
 
 int analyseCommand(const std::vector<std::string>& args) {
-  const CommandLine cl = parseCommandLine(args, {"--min-contacts"});
+  CommandLine cl = parseCommandLine(args, {"--min-contacts"});
+  // analyse takes a folder; a name ending in .ini is not a case here.
+  if (cl.caseFile) cl.positional.insert(cl.positional.begin(), *cl.caseFile);
   // parseCommandLine hands flags it does not know itself back as positionals, value included.
   std::vector<std::string> positional;
   int minContacts = kRattlerMinContacts;
@@ -111,24 +100,26 @@ int analyseCommand(const std::vector<std::string>& args) {
     return cl.help ? 0 : 2;
   }
   const fs::path dir = positional[0];
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw InputError(dir.string() + ": a file, not a run folder: shearjam analyse DIR takes the folder of a run");
   const fs::path runJson = dir / "run.json";
   if (!fs::exists(runJson)) throw InputError(dir.string() + ": not a shearjam run (no run.json)");
-  const int particles = static_cast<int>(readJsonFile(runJson).at("particles").asNumber());
+  const int particles = io::readJsonFields(runJson.string(), [&] { return io::readJsonFile(runJson, "run record").at("particles").get<int>(); });
   if (!fs::is_directory(dir / "snapshots"))
     throw InputError(dir.string() + ": the run has no snapshots/ folder to analyse");
 
-  io::JsonValue out = io::JsonValue::object();
-  out.set("min_contacts", minContacts);
-  out.set("snapshots", snapshotCounts(dir / "snapshots", particles, minContacts));
+  io::Json out = io::Json::object();
+  out["min_contacts"] = minContacts;
+  out["snapshots"] = snapshotCounts(dir / "snapshots", particles, minContacts);
 
   const int stages = stageCount(dir);
   const std::vector<StageAnalysis> analysis = analyseStages(dir, stages);
-  io::JsonValue stagesOut = io::JsonValue::array();
+  io::Json stagesOut = io::Json::array();
   for (int s = 0; s < stages; ++s) {
-    io::JsonValue j = io::JsonValue::object();
-    j.set("stage", s);
+    io::Json j = io::Json::object();
+    j["stage"] = s;
     addStageAnalysis(j, analysis[s]);
-    stagesOut.append(j);
+    stagesOut.push_back(std::move(j));
     const StageAnalysis& a = analysis[s];
     if (a.averages)
       std::printf("stage %d\t<Z> %.4f\t<sigma_xy>/<P> %.4f\t<gdot> %.4g", s, a.averages->Z, a.averages->sigmaXYoverP,
@@ -138,19 +129,16 @@ int analyseCommand(const std::vector<std::string>& args) {
     if (a.network) std::printf("\tstressed %d (%d contacts)", a.network->stressedParticles, a.network->stressedContacts);
     std::printf("\n");
   }
-  out.set("stages", stagesOut);
-  io::writeFileAtomically(dir / "analysis.json", out.dump(1));
+  out["stages"] = std::move(stagesOut);
+  io::writeFileAtomically(dir / "analysis.json", io::dumpJson(out, 1));
 
   if (fs::exists(dir / "summary.json")) {
-    const io::JsonValue summary = readJsonFile(dir / "summary.json");
-    const io::JsonValue& old = summary.at("stages");
-    io::JsonValue merged = io::JsonValue::array();
-    for (std::size_t s = 0; s < old.size(); ++s) {
-      io::JsonValue j = old[s];
-      addStageAnalysis(j, analysis[s]);
-      merged.append(j);
-    }
-    io::writeFileAtomically(dir / "summary.json", withMember(summary, "stages", merged).dump(1));
+    io::Json summary = io::readJsonFile(dir / "summary.json", "summary");
+    io::readJsonFields((dir / "summary.json").string(), [&] {
+      io::Json& old = summary.at("stages");
+      for (std::size_t s = 0; s < old.size() && s < analysis.size(); ++s) addStageAnalysis(old[s], analysis[s]);
+    });
+    io::writeFileAtomically(dir / "summary.json", io::dumpJson(summary, 1));
   }
   return 0;
 }

@@ -5,21 +5,26 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <cstdint>
+#include <cstdio>
+
 #include <Eigen/Core>
 #include <boost/version.hpp>
 
 namespace shearjam::app {
 
-io::JsonValue versionsJson() {
-  io::JsonValue v = io::JsonValue::object();
-  v.set("shearjam", SHEARJAM_VERSION);
-  v.set("sundials", SUNDIALS_VERSION);
-  v.set("suitesparse", std::to_string(SUITESPARSE_MAIN_VERSION) + "." + std::to_string(SUITESPARSE_SUB_VERSION) +
-                           "." + std::to_string(SUITESPARSE_SUBSUB_VERSION));
-  v.set("eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                     std::to_string(EIGEN_MINOR_VERSION));
-  v.set("boost", std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + "." +
-                     std::to_string(BOOST_VERSION % 100));
+io::Json versionsJson() {
+  io::Json v = io::Json::object();
+  v["shearjam"] = SHEARJAM_VERSION;
+  v["sundials"] = SUNDIALS_VERSION;
+  v["suitesparse"] = std::to_string(SUITESPARSE_MAIN_VERSION) + "." + std::to_string(SUITESPARSE_SUB_VERSION) +
+                           "." + std::to_string(SUITESPARSE_SUBSUB_VERSION);
+  v["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                     std::to_string(EIGEN_MINOR_VERSION);
+  v["boost"] = std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + "." +
+                     std::to_string(BOOST_VERSION % 100);
+  v["nlohmann_json"] = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR) +
+                       "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   return v;
 }
 
@@ -33,6 +38,20 @@ double peakRssMegabytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;  // Linux reports kilobytes
+}
+
+std::string runHash(std::string_view caseText, std::string_view initialConfiguration) {
+  // FNV-1a: not for security, only to tell runs apart; a NUL between the parts keeps them apart.
+  std::uint64_t h = 14695981039346656037ull;
+  const auto add = [&](std::string_view text) {
+    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  };
+  add(caseText);
+  add(std::string_view("\0", 1));
+  add(initialConfiguration);
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return text;
 }
 
 }  // namespace shearjam::app

@@ -1,6 +1,9 @@
 #include "shearjam/app/RunSetup.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "shearjam/app/ConfigurationCheck.hpp"
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/geometry/RandomPacking.hpp"
@@ -48,11 +51,54 @@ RunSetup setupFromCase(const io::Case& c) {
   s.plan.sampleStrain = c.real("output", "sample_strain");
   s.plan.sampleSteps = static_cast<int>(c.integer("output", "sample_steps"));
   s.output.snapshotStrain = c.real("output", "snapshot_strain");
-  s.output.checkpointSeconds = c.real("output", "checkpoint_seconds");
+  s.output.checkpointSteps = static_cast<long>(c.integer("output", "checkpoint_steps"));
   return s;
 }
 
-InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
+namespace {
+
+// Where a value came from, for messages: the case file (or "default case"), or --set.
+std::string origin(const io::Case& c, const char* section, const char* key) {
+  return c.source(section, key) == io::ValueSource::CommandLine ? std::string("--set") : c.sourceName();
+}
+
+// Keys of [system] that a configuration file decides, and whether a given value disagrees with it.
+void warnAboutOverriddenKeys(const io::Case& c, bool caseIsDefault, const std::string& file,
+                             InitialConfiguration& init, std::size_t particles) {
+  const auto given = [&](const char* key) {
+    if (!c.isSet("system", key)) return false;
+    return c.source("system", key) == io::ValueSource::CommandLine || !caseIsDefault;
+  };
+  const auto warn = [&](const char* key, const std::string& used) {
+    return origin(c, "system", key) + ": [system] " + key + " = " + c.string("system", key) + " is not used: the configuration file " +
+           file + " has " + used;
+  };
+  std::vector<std::string>& warnings = init.warnings;
+  if (given("particles") && c.integer("system", "particles") != static_cast<long long>(particles))
+    warnings.push_back(warn("particles", std::to_string(particles) + " particles"));
+  const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-6 * std::abs(b); };
+  if (given("area_fraction") && differs(c.real("system", "area_fraction"), init.areaFraction))
+    warnings.push_back(warn("area_fraction", "area fraction " + std::to_string(init.areaFraction)));
+  if (given("size_ratio") && differs(c.real("system", "size_ratio"), init.sizeRatio))
+    warnings.push_back(warn("size_ratio", "size ratio " + std::to_string(init.sizeRatio)));
+}
+
+}  // namespace
+
+void explainBoxTooSmall(const io::Case& c, const std::function<void()>& build) {
+  try {
+    build();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.find("box too small") == std::string::npos) throw;
+    throw InputError(c.sourceName() + ": [system] particles / size_ratio / skin: " + what +
+                     "; the box grows with [system] particles (and shrinks with area_fraction), the list distance "
+                     "with [system] size_ratio, [system] skin and [lubrication] cutoff: use more particles or a "
+                     "smaller skin");
+  }
+}
+
+InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, bool caseIsDefault) {
   InitialConfiguration init;
   const std::string file = c.path("system", "configuration").string();
   if (!file.empty()) {
@@ -60,7 +106,19 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
     try {
       d = io::readConfiguration(file);
     } catch (const InputError& e) {
-      throw InputError(c.sourceName() + ": [system] configuration: " + e.what());
+      throw InputError(origin(c, "system", "configuration") + ": [system] configuration: " + e.what());
+    }
+    if (d.radius.empty())
+      throw InputError(origin(c, "system", "configuration") + ": [system] configuration: " + file +
+                       ": expected at least one particle");
+    const auto describe = [&](int i) {
+      return "particle " + std::to_string(i) + " (" + file + " line " + std::to_string(configurationLine(i)) + ")";
+    };
+    ConfigurationFacts facts;
+    try {
+      facts = checkConfiguration(d.position, d.radius, d.Lx, d.Ly, d.strain, describe);
+    } catch (const InputError& e) {
+      throw InputError(origin(c, "system", "configuration") + ": [system] configuration: " + e.what());
     }
     scene.lx = d.Lx;
     scene.ly = d.Ly;
@@ -70,7 +128,12 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
     init.strain = d.strain;
     init.state = "configuration_file";
     init.minGap = smallestGap(Packing{d.Lx, d.Ly, d.radius, d.position});
-    init.maxOverlap = std::max(0.0, -init.minGap);
+    init.maxOverlap = facts.maxOverlap;
+    init.areaFraction = facts.areaFraction;
+    init.sizeRatio = facts.sizeRatio;
+    init.file = file;
+    init.warnings = facts.warnings;
+    warnAboutOverriddenKeys(c, caseIsDefault, file, init, d.radius.size());
     return init;
   }
   PackingSettings p;
@@ -80,16 +143,30 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene) {
   p.seed = static_cast<unsigned long>(c.integer("system", "seed"));
   p.minGap = c.real("system", "min_gap");
   p.relaxation = c.string("system", "relaxation") == "brownian" ? PackingRelaxation::Brownian : PackingRelaxation::Fire;
-  const Packing packing = makeRandomPacking(p);
+  Packing packing;
+  explainBoxTooSmall(c, [&] { packing = makeRandomPacking(p); });
   scene.lx = packing.lx;
   scene.ly = packing.ly;
   scene.radius = packing.radius;
   init.position = packing.position;
   init.angle.assign(packing.position.size(), 0.0);
-  init.maxOverlap = packing.maxOverlap;
   init.minGap = packing.minGap;
   init.state = packingStateName(packing);
   init.relaxationSteps = packing.iterations;
+  ConfigurationFacts facts;
+  try {
+    facts = checkConfiguration(packing.position, packing.radius, packing.lx, packing.ly, 0,
+                               [](int i) { return "particle " + std::to_string(i); });
+  } catch (const InputError& e) {
+    throw InputError(origin(c, "system", "area_fraction") + ": [system] area_fraction = " + c.string("system", "area_fraction") +
+                     ": the random packing could not be relaxed: " + e.what());
+  }
+  init.maxOverlap = facts.maxOverlap;
+  init.areaFraction = facts.areaFraction;
+  init.sizeRatio = facts.sizeRatio;
+  for (const std::string& w : facts.warnings)
+    init.warnings.push_back(origin(c, "system", "area_fraction") + ": [system] area_fraction = " + c.string("system", "area_fraction") +
+                            ": the relaxed random packing still has large overlaps: " + w);
   return init;
 }
 

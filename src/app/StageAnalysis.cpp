@@ -75,30 +75,28 @@ std::vector<StageAnalysis> analyseStages(const fs::path& dir, int stages) {
   return out;
 }
 
-void addStageAnalysis(io::JsonValue& stage, const StageAnalysis& a) {
+void addStageAnalysis(io::Json& stage, const StageAnalysis& a) {
   if (a.averages) {
-    stage.set("Z_time_average", a.averages->Z);
-    stage.set("sigma_xy_over_P_time_average", a.averages->sigmaXYoverP);
-    stage.set("shear_rate_time_average", a.averages->shearRate);
-    stage.set("Z_min_sampled", a.averages->Zmin);
+    stage["Z_time_average"] = a.averages->Z;
+    stage["sigma_xy_over_P_time_average"] = a.averages->sigmaXYoverP;
+    stage["shear_rate_time_average"] = a.averages->shearRate;
+    stage["Z_min_sampled"] = a.averages->Zmin;
   }
   if (a.network) {
-    stage.set("stressed_particles", a.network->stressedParticles);
-    stage.set("stressed_contacts", a.network->stressedContacts);
-    io::JsonValue h = io::JsonValue::array();
-    for (int c : a.network->orientationHistogram) h.append(c);
-    stage.set("orientation_histogram", h);
-    stage.set("stage_end_snapshot", a.network->snapshot);
+    stage["stressed_particles"] = a.network->stressedParticles;
+    stage["stressed_contacts"] = a.network->stressedContacts;
+    stage["orientation_histogram"] = a.network->orientationHistogram;
+    stage["stage_end_snapshot"] = a.network->snapshot;
   }
 }
 
-io::JsonValue summaryStagesJson(const std::vector<StageResult>& stages, const fs::path& dir) {
+io::Json summaryStagesJson(const std::vector<StageResult>& stages, const fs::path& dir) {
   const std::vector<StageAnalysis> analysis = analyseStages(dir, static_cast<int>(stages.size()));
-  io::JsonValue a = io::JsonValue::array();
+  io::Json a = io::Json::array();
   for (std::size_t s = 0; s < stages.size(); ++s) {
-    io::JsonValue j = stageResultJson(stages[s]);
+    io::Json j = stageResultJson(stages[s]);
     addStageAnalysis(j, analysis[s]);
-    a.append(j);
+    a.push_back(std::move(j));
   }
   return a;
 }

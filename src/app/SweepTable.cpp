@@ -16,11 +16,13 @@ const char* const kStageColumns[] = {"stress", "jammed", "end", "strain", "time"
                                      "sigma_xy_over_P_time_average", "shear_rate_time_average", "Z_min_sampled",
                                      "stressed_particles", "stressed_contacts"};
 
-std::string cell(const io::JsonValue* v) {
-  if (!v || v->isNull()) return "";
-  if (v->isBoolean()) return v->asBoolean() ? "1" : "0";
-  if (v->isNumber()) return io::formatReal(v->asNumber(), 10);
-  if (v->isString()) return v->asString();
+// One stage member as a table cell; absent and null members are empty.
+std::string cell(const io::Json& stage, const char* key) {
+  if (!stage.is_object() || !stage.contains(key)) return "";
+  const io::Json& v = stage.at(key);
+  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
+  if (v.is_number()) return io::formatReal(v.get<double>(), 10);
+  if (v.is_string()) return v.get<std::string>();
   return "";
 }
 
@@ -37,11 +39,11 @@ SweepTableCounts writeSweepTable(const fs::path& dir, const std::vector<SweepTas
     const fs::path run = taskRun(dir, t);
     if (fs::exists(run / "summary.json")) {
       ++counts.done;
-      const io::JsonValue summary = io::parseJson(io::readTextFile(run / "summary.json", "summary"), (run / "summary.json").string());
-      const io::JsonValue& stages = summary.at("stages");
+      const io::Json summary = io::readJsonFile(run / "summary.json", "summary");
+      const io::Json stages = io::readJsonFields((run / "summary.json").string(), [&] { return summary.at("stages"); });
       for (std::size_t s = 0; s < stages.size(); ++s) {
         text.append(lead).append("done\t").append(std::to_string(s));
-        for (const char* c : kStageColumns) text.append("\t").append(cell(stages[s].find(c)));
+        for (const char* c : kStageColumns) text.append("\t").append(cell(stages[s], c));
         text.append("\n");
       }
       continue;

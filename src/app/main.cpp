@@ -1,5 +1,6 @@
 // shearjam: stress-controlled simulations of dense non-Brownian suspensions. Dispatches to the
 // subcommands and turns errors into one clear line and an exit status.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -14,8 +15,10 @@ const char* const kUsage =
     "usage: shearjam <command> [options]\n"
     "\n"
     "commands:\n"
-    "  run [CASE.ini] [--set section.key=value ...] [--out DIR] [--quiet] [--resume DIR]\n"
+    "  run [CASE.ini] [--set section.key=value ...] [--out DIR] [--overwrite] [--quiet]\n"
     "                 run a case (without CASE.ini: the embedded default, the paper's reversal test)\n"
+    "  run --resume DIR\n"
+    "                 continue an interrupted run (Ctrl-C, a kill, a wall-time limit) in DIR\n"
     "  generate [CASE.ini] [--set ...] --out FILE\n"
     "                 write the case's initial configuration to FILE\n"
     "  analyse DIR [--min-contacts K]\n"
@@ -29,6 +32,9 @@ const char* const kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) a write should fail with EFBIG, reported like a full disk,
+  // not kill the process with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);

@@ -2,22 +2,22 @@
 
 namespace shearjam {
 
-JamConfirmation::Verdict JamConfirmation::observe(Real t, bool jammedNow, bool candidate) {
-  if (!pending_) {
+JamConfirmation::Verdict JamConfirmation::observe(Real window, Real t, bool jammedNow, bool candidate) {
+  if (!pending) {
     if (!candidate || !jammedNow) return Verdict::Flowing;
-    pending_ = true;
-    start_ = t;
-    steps_ = 0;
-    return window_ > 0 ? Verdict::Pending : Verdict::Confirmed;
+    pending = true;
+    start = t;
+    steps = 0;
+    return window > 0 ? Verdict::Pending : Verdict::Confirmed;
   }
   if (!jammedNow) {
-    pending_ = false;
-    ++unconfirmed_;
+    pending = false;
+    ++unconfirmed;
     return Verdict::Rejected;
   }
-  ++steps_;
-  if (t - start_ >= window_ && steps_ >= kMinSteps) {
-    pending_ = false;
+  ++steps;
+  if (t - start >= window && steps >= kMinSteps) {
+    pending = false;
     return Verdict::Confirmed;
   }
   return Verdict::Pending;

@@ -34,9 +34,9 @@ struct StageAnalysis {
 std::vector<StageAnalysis> analyseStages(const std::filesystem::path& runDir, int stages);
 
 // Adds the analysis fields to a stage's summary object (keys listed in README.md, "Outputs").
-void addStageAnalysis(io::JsonValue& stage, const StageAnalysis& a);
+void addStageAnalysis(io::Json& stage, const StageAnalysis& a);
 
 // summary.json's "stages": each StageResult with the analysis of `runDir` added.
-io::JsonValue summaryStagesJson(const std::vector<StageResult>& stages, const std::filesystem::path& runDir);
+io::Json summaryStagesJson(const std::vector<StageResult>& stages, const std::filesystem::path& runDir);
 
 }  // namespace shearjam::app

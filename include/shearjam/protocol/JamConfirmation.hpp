@@ -5,29 +5,25 @@
 // jam is only a candidate: the stage ends when both thresholds have held after every accepted step
 // over a confirmation window of `window` time units and at least kMinSteps steps; a candidate that
 // fails in the window is counted as unconfirmed and the stage goes on.
+//
+// Plain data, so that it is part of the protocol's position and of checkpoints: a run resumed in
+// the middle of a window confirms exactly as one that never stopped.
 #include "shearjam/core/Types.hpp"
 
 namespace shearjam {
 
-class JamConfirmation {
- public:
+struct JamConfirmation {
   enum class Verdict { Flowing, Pending, Confirmed, Rejected };
   static constexpr int kMinSteps = 3;
 
-  explicit JamConfirmation(Real window) : window_(window) {}
+  bool pending = false;
+  Real start = 0;    // time of the candidate
+  int steps = 0;     // accepted steps since it
+  long unconfirmed = 0;
 
   // A step ended at time t with both thresholds holding (jammedNow) or not; candidate: the root
   // (or the state) says a jam begins here.
-  Verdict observe(Real t, bool jammedNow, bool candidate);
-  long unconfirmed() const { return unconfirmed_; }
-  bool pending() const { return pending_; }
-
- private:
-  Real window_;
-  bool pending_ = false;
-  Real start_ = 0;
-  int steps_ = 0;
-  long unconfirmed_ = 0;
+  Verdict observe(Real window, Real t, bool jammedNow, bool candidate);
 };
 
 }  // namespace shearjam
