@@ -89,6 +89,44 @@ INSTANTIATE_TEST_SUITE_P(Angles, ContactOnset,
                          ::testing::Values(OnsetCase{100 * M_PI / 180, true}, OnsetCase{160 * M_PI / 180, true},
                                            OnsetCase{135 * M_PI / 180, false}));
 
+// A sliding contact that opens sticks again, as an opening and not as a new contact: no slip
+// switch, its spring kept (it relaxes out of contact), and the onset root armed for the re-touch.
+// (The mode used to be switched inside the integrator's step, before the step's roots were
+// applied, so the opening was taken for an onset: a counted slip switch and s = +-DBL_MIN.)
+TEST(ContactOpening, SlidingContactThatOpensSticksWithoutASlipSwitch) {
+  StressControlledModel model(twoDiscScene(1, 1));
+  model.setImposedStress(1);
+  const Real angle = 100 * M_PI / 180;  // forms sliding (ContactOnset above)
+  const Vec2 n{std::cos(angle), std::sin(angle)}, xi{20, 20};
+  std::vector<Real> y = model.makeState({xi, xi + (2 - 1e-9) * n}, {0, 0}, 0);
+  const Index slot = model.springSlots().slotOf().at(0);
+  const Index onset = RootIndex::firstSpring + 2 * slot + 1;
+  std::vector<int> found(model.numRoots(), 0);
+  found[onset] = -1;
+  ASSERT_TRUE(model.applySpringRoots(found, y));
+  ASSERT_EQ(model.springMode(slot), SpringMode::Slide);
+  ASSERT_EQ(model.slipSwitches(), 1);
+  // It slides along the cone for a while, then the discs separate: the stick function of the
+  // sliding slot falls to -1 there, which is the root CVODE reports.
+  const Real spring = 2e-4;
+  y[model.layout().spring(slot)] = spring;
+  const StateLayout& L = model.layout();
+  y[L.x(1)] = xi.x + 2.01 * n.x;
+  y[L.y(1)] = xi.y + 2.01 * n.y;
+  ASSERT_GT(model.evaluate(y.data()).pairs[0].gap, 0);
+  const integrate::StepRequest request = model.afterStep(0, y.data());
+  EXPECT_FALSE(request.restart) << "the mode changes only when the protocol applies the roots";
+  EXPECT_EQ(model.springMode(slot), SpringMode::Slide);
+  EXPECT_TRUE(model.applySpringRoots(found, y)) << "a restart: the slot's root functions change";
+  EXPECT_EQ(model.springMode(slot), SpringMode::Stick);
+  EXPECT_EQ(model.slipSwitches(), 1) << "an opening is not a slip switch";
+  EXPECT_EQ(y[L.spring(slot)], spring) << "the spring is kept; it relaxes out of contact";
+  // The onset root is armed again: on re-touch the gap falls through zero.
+  std::vector<Real> g(model.numRoots());
+  model.roots(0, y.data(), g.data());
+  EXPECT_DOUBLE_EQ(g[onset], model.evaluate(y.data()).pairs[0].gap);
+}
+
 // A spring left over from an earlier contact (it relaxes out of contact, but not at once) is
 // dropped when the contact forms: the cone has no room for it.
 TEST(ContactOnsetSpring, LeftoverSpringIsDropped) {

@@ -338,7 +338,14 @@ bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std:
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const Index slot = slotOf[k];
     if (slot < 0) continue;
-    if (found[RootIndex::firstSpring + 2 * slot + 1] != 0 && modes_[slot] == SpringMode::Stick) {
+    if (found[RootIndex::firstSpring + 2 * slot + 1] != 0 && modes_[slot] == SpringMode::Slide &&
+        !NormalContact::inContact(e.pairs[k])) {
+      // A sliding contact opened (its stick function fell to -1): it sticks again, so that its
+      // re-touch is an onset with its own check. Not a slip switch; the spring relaxes out of
+      // contact. Modes change only here, when the protocol applies a step's roots.
+      modes_[slot] = SpringMode::Stick;
+      changed = true;
+    } else if (found[RootIndex::firstSpring + 2 * slot + 1] != 0 && modes_[slot] == SpringMode::Stick) {
       // A contact forms. Its spring starts at s = 0 (model.md §4), on the degenerate cone; it slides
       // from the start when the surfaces move tangentially faster than the cone opens.
       const PairGeometry& g = e.pairs[k];
@@ -381,17 +388,6 @@ bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std:
 integrate::StepRequest StressControlledModel::afterStep(Real, const Real* y) {
   integrate::StepRequest request;
   const Evaluation& e = evaluate(y);
-  if (friction_ && friction_->finiteFriction()) {
-    // A sliding contact that opened sticks again when it re-forms.
-    const auto& slotOf = slots_.slotOf();
-    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-      const Index slot = slotOf[k];
-      if (slot >= 0 && modes_[slot] == SpringMode::Slide && !NormalContact::inContact(e.pairs[k])) {
-        modes_[slot] = SpringMode::Stick;
-        request.restart = true;
-      }
-    }
-  }
   // Bound the step so that no pair separation changes by more than a quarter of the skin in one step.
   const Real speed = 2 * e.maxNonaffineVelocity + pairList_->maxListDistance() * std::abs(e.shearRate);
   if (speed > 0) request.maxStep = 0.25 * pairList_->skin() / speed;
