@@ -76,6 +76,11 @@ add_executable(shearjam_stability_tests ${SHEARJAM_STABILITY_SOURCES})
 target_link_libraries(shearjam_stability_tests PRIVATE shearjam_app GTest::gtest GTest::gtest_main)
 gtest_discover_tests(shearjam_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS stability)
 
+# The paper's figures from a real run and sweep (Debian's python3-matplotlib, scripts/install-deps.sh).
+add_test(NAME Figures.EveryFigureFromARunAndASweep
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/figures_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
+set_tests_properties(Figures.EveryFigureFromARunAndASweep PROPERTIES TIMEOUT 600)
+
 if(SHEARJAM_BENCH)
   find_package(benchmark QUIET)
   file(GLOB SHEARJAM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)

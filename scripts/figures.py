@@ -1,0 +1,289 @@
+#!/usr/bin/python3
+"""The figures of Seto et al., "Shear jamming and fragility in dense suspensions" (Granular Matter 21,
+82 (2019)), from shearjam outputs.
+
+    python3 scripts/figures.py FIG SOURCE_DIR --out PREFIX
+
+FIG is fig2 ... fig6; PREFIX.png and PREFIX.pdf are written. SOURCE_DIR is a run folder (fig2, and
+fig4 for one run) or a sweep folder with sweep.tsv (fig3 ... fig6, and fig4 pooled over seeds).
+
+  fig2  one reversal run: sigma_xy, strain, |gdot| (log) and Z against time (paper Fig. 2).
+  fig3  mu = inf sweep: gamma_J^(1), gamma_J^(2) against phi; Z of jammed states, Z_min after the
+        reversal and the time-averaged Z of unjammed runs against phi, with Z = 3; sigma_xy/P of the
+        first jammed state against phi (Fig. 3).
+  fig4  stressed particles (P_i > <P>) of the first and second jammed states superposed by id, for a
+        run; polar histograms of the contacts between stressed particles (Fig. 4).
+  fig5  phi closest to 0.80: gamma_J^(1) and Z of the first jammed state against mu (Fig. 5).
+  fig6  mu = 0 sweep: as fig3 a-b, with Z = 4 (Fig. 6).
+
+Needs Debian's python3-matplotlib (headless: the Agg backend). Run with /usr/bin/python3.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def fail(message):
+    sys.stderr.write("figures.py: " + message + "\n")
+    sys.exit(2)
+
+
+def read_tsv(path):
+    if not os.path.exists(path):
+        fail(path + ": no such file")
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f, delimiter="\t"))
+
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def mean_se(values):
+    v = [x for x in values if not math.isnan(x)]
+    if not v:
+        return math.nan, math.nan
+    m = sum(v) / len(v)
+    se = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v)) if len(v) > 1 else 0.0
+    return m, se
+
+
+def friction_value(text):
+    """mu as a number: inf stays inf, off/0 is 0."""
+    if text in ("off", "0", ""):
+        return 0.0
+    return number(text)
+
+
+def sweep_rows(source):
+    rows = [r for r in read_tsv(os.path.join(source, "sweep.tsv")) if r["status"] == "done"]
+    if not rows:
+        fail(source + "/sweep.tsv: no finished runs")
+    return rows
+
+
+def by_run(rows):
+    """{task: {stage index: row}}."""
+    runs = {}
+    for r in rows:
+        runs.setdefault(r["task"], {})[int(r["stage"])] = r
+    return runs
+
+
+def per_phi(runs, select, value):
+    """{phi: (mean, se)} of value(stages) over the runs that select(stages) accepts."""
+    groups = {}
+    for stages in runs.values():
+        if 0 not in stages or not select(stages):
+            continue
+        v = value(stages)
+        if v is not None and not math.isnan(v):
+            groups.setdefault(number(stages[0]["area_fraction"]), []).append(v)
+    return {phi: mean_se(v) for phi, v in sorted(groups.items())}
+
+
+def plot_series(ax, series, label, marker="o"):
+    if not series:
+        return
+    xs = list(series)
+    ax.errorbar(xs, [series[x][0] for x in xs], yerr=[series[x][1] for x in xs], marker=marker, capsize=3,
+                label=label, linestyle="-")
+
+
+def jammed(stages, k):
+    return k in stages and stages[k]["jammed"] == "1"
+
+
+def fig2(source, fig):
+    rows = read_tsv(os.path.join(source, "timeseries.tsv"))
+    t = [number(r["time"]) for r in rows]
+    panels = [("sigma_xy", r"$\sigma_{xy}$", False), ("strain", r"$\gamma$", False),
+              ("shear_rate", r"$|\dot\gamma|$", True), ("Z_nonrattler", "Z", False)]
+    axes = fig.subplots(len(panels), 1, sharex=True)
+    for ax, (column, label, log) in zip(axes, panels):
+        y = [abs(number(r[column])) if log else number(r[column]) for r in rows]
+        if log:
+            ax.set_yscale("log")
+            pairs = [(a, b) for a, b in zip(t, y) if b > 0]
+            ax.plot([p[0] for p in pairs], [p[1] for p in pairs], lw=1)
+        else:
+            ax.plot(t, y, lw=1)
+        ax.set_ylabel(label)
+    axes[-1].axhline(3, color="gray", ls="--", lw=0.8)
+    axes[-1].set_xlabel(r"time ($t_0$)")
+    axes[0].set_title("stress reversal: " + os.path.basename(os.path.normpath(source)))
+
+
+def phi_panels(a, b, runs, isostatic):
+    plot_series(a, per_phi(runs, lambda s: jammed(s, 0), lambda s: abs(number(s[0]["strain"]))), r"$\gamma_J^{(1)}$")
+    plot_series(a, per_phi(runs, lambda s: jammed(s, 0) and jammed(s, 1), lambda s: abs(number(s[1]["strain"]))),
+                r"$\gamma_J^{(2)}$", "s")
+    a.set_yscale("log")
+    a.set_xlabel(r"$\phi$")
+    a.set_ylabel("jamming strain")
+    a.legend()
+    plot_series(b, per_phi(runs, lambda s: jammed(s, 0), lambda s: number(s[0]["Z"])), "Z (jammed)")
+    plot_series(b, per_phi(runs, lambda s: jammed(s, 0) and 1 in s, lambda s: number(s[1]["Z_min"])),
+                r"$Z_{min}$ after reversal", "v")
+    plot_series(b, per_phi(runs, lambda s: not jammed(s, 0), lambda s: number(s[0]["Z_time_average"])),
+                r"$\langle Z\rangle$ (unjammed)", "s")
+    b.axhline(isostatic, color="gray", ls="--", lw=0.8)
+    b.set_xlabel(r"$\phi$")
+    b.set_ylabel("Z")
+    b.legend()
+
+
+def fig3(source, fig):
+    runs = {k: v for k, v in by_run(sweep_rows(source)).items() if math.isinf(friction_value(v[0]["friction"]))}
+    if not runs:
+        fail(source + ": no mu = inf runs in sweep.tsv")
+    fig.set_size_inches(13, 4)
+    a, b, c = fig.subplots(1, 3)
+    phi_panels(a, b, runs, 3)
+    fig.suptitle(r"$\mu = \infty$")
+    plot_series(c, per_phi(runs, lambda s: jammed(s, 0), lambda s: number(s[0]["sigma_xy_over_P"])), "jammed")
+    c.set_xlabel(r"$\phi$")
+    c.set_ylabel(r"$\sigma_{xy}/P$")
+
+
+def fig6(source, fig):
+    runs = {k: v for k, v in by_run(sweep_rows(source)).items() if friction_value(v[0]["friction"]) == 0}
+    if not runs:
+        fail(source + ": no mu = 0 runs in sweep.tsv")
+    fig.set_size_inches(9, 4)
+    phi_panels(*fig.subplots(1, 2), runs, 4)
+    fig.suptitle(r"$\mu = 0$")
+
+
+def fig5(source, fig):
+    runs = by_run(sweep_rows(source))
+    phis = sorted({number(s[0]["area_fraction"]) for s in runs.values()})
+    phi = min(phis, key=lambda p: abs(p - 0.80))
+    groups = {}
+    for s in runs.values():
+        if number(s[0]["area_fraction"]) == phi and jammed(s, 0):
+            groups.setdefault(friction_value(s[0]["friction"]), []).append(s)
+    finite = [m for m in groups if not math.isinf(m)]
+    top = 2 * max(finite) if finite else 1.0
+    x = {m: (top if math.isinf(m) else m) for m in groups}
+    fig.set_size_inches(9, 4)
+    a, b = fig.subplots(1, 2)
+    for ax, value, label in ((a, lambda s: abs(number(s[0]["strain"])), r"$\gamma_J^{(1)}$"),
+                             (b, lambda s: number(s[0]["Z"]), "Z (jammed)")):
+        series = {x[m]: mean_se([value(s) for s in groups[m]]) for m in sorted(groups)}
+        plot_series(ax, dict(sorted(series.items())), label)
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$\mu$ ($\infty$ drawn at %g)" % top)
+        ax.set_ylabel(label)
+    fig.suptitle(r"$\phi$ = %g" % phi)
+
+
+def read_snapshot(path):
+    with open(path) as f:
+        n = int(f.readline())
+        header = f.readline()
+        props = header.split("Properties=")[1].split()[0].split(":")
+        names, k = [], 0
+        while k < len(props):
+            names += [props[k]] * int(props[k + 2])
+            k += 3
+        rows = [f.readline().split() for _ in range(n)]
+    col = {name: names.index(name) for name in ("id", "pos", "radius", "stressed")}
+    lattice = [float(v) for v in header.split('Lattice="')[1].split('"')[0].split()]
+    p = col["pos"]
+    return {int(r[col["id"]]): (float(r[p]), float(r[p + 1]), float(r[col["radius"]]), r[col["stressed"]] == "1")
+            for r in rows}, lattice[0]
+
+
+def stage_end_snapshot(source, stage):
+    folder = os.path.join(source, "snapshots")
+    names = sorted(f for f in os.listdir(folder) if f.endswith(".xyz") and "_stage%d_jammed" % stage in f)
+    return os.path.join(folder, names[-1]) if names else None
+
+
+def polar(ax, counts, label):
+    bins = len(counts)
+    width = math.pi / bins
+    total = max(sum(counts), 1)
+    angles = [(k + 0.5) * width for k in range(bins)]
+    # Contacts are undirected: each bin also covers its opposite direction.
+    ax.bar(angles + [a + math.pi for a in angles], [c / total for c in counts] * 2, width=width, alpha=0.6,
+           label=label)
+
+
+def fig4(source, fig):
+    fig.set_size_inches(10, 5)
+    if os.path.exists(os.path.join(source, "sweep.tsv")):
+        runs = by_run(sweep_rows(source))
+        pooled = {}
+        for task, stages in runs.items():
+            if not math.isinf(friction_value(stages[0]["friction"])) or not jammed(stages, 0):
+                continue
+            summary = json.load(open(os.path.join(source, "runs", stages[0]["name"], "summary.json")))
+            h = summary["stages"][0].get("orientation_histogram")
+            if h:
+                acc = pooled.setdefault(number(stages[0]["area_fraction"]), [0] * len(h))
+                pooled[number(stages[0]["area_fraction"])] = [x + y for x, y in zip(acc, h)]
+        if not pooled:
+            fail(source + ": no jammed mu = inf run with an orientation histogram")
+        chosen = sorted(pooled)[:: max(1, len(pooled) // 3)][:3]
+        for k, phi in enumerate(chosen):
+            polar(fig.add_subplot(1, len(chosen), k + 1, projection="polar"), pooled[phi], r"$\phi$ = %g" % phi)
+            fig.axes[-1].set_title(r"$\phi$ = %g" % phi)
+        return
+    first, second = stage_end_snapshot(source, 0), stage_end_snapshot(source, 1)
+    if not first:
+        fail(source + ": no snapshot of a jammed first stage (snapshots/NNNN_stage0_jammed.xyz)")
+    a = fig.add_subplot(1, 2, 1)
+    for path, colour, label in ((first, "tab:red", "first jammed"), (second, "tab:blue", "second jammed")):
+        if not path:
+            continue
+        particles, side = read_snapshot(path)
+        for i, (x, y, r, stressed) in particles.items():
+            if stressed:
+                a.add_patch(plt.Circle((x % side, y % side), r, color=colour, alpha=0.45, lw=0))
+        a.plot([], [], "o", color=colour, alpha=0.45, label=label)
+    a.set_aspect("equal")
+    a.autoscale()
+    a.legend(loc="upper right", fontsize=8)
+    a.set_title("stressed particles (overlap: both)")
+    summary = json.load(open(os.path.join(source, "summary.json")))
+    b = fig.add_subplot(1, 2, 2, projection="polar")
+    for k, label in ((0, "first"), (1, "second")):
+        if k < len(summary["stages"]) and summary["stages"][k].get("orientation_histogram"):
+            polar(b, summary["stages"][k]["orientation_histogram"], label)
+    b.legend(fontsize=8)
+    b.set_title("stressed contacts")
+
+
+FIGURES = {"fig2": fig2, "fig3": fig3, "fig4": fig4, "fig5": fig5, "fig6": fig6}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("figure", choices=sorted(FIGURES))
+    parser.add_argument("source")
+    parser.add_argument("--out", required=True, help="PREFIX: writes PREFIX.png and PREFIX.pdf")
+    args = parser.parse_args()
+    if not os.path.isdir(args.source):
+        fail(args.source + ": not a folder (a run or sweep folder)")
+    fig = plt.figure(figsize=(7, 8) if args.figure == "fig2" else (9, 4), constrained_layout=True)
+    FIGURES[args.figure](args.source, fig)
+    for ext in ("png", "pdf"):
+        fig.savefig(args.out + "." + ext, dpi=150)
+    print("wrote %s.png and %s.pdf" % (args.out, args.out))
+
+
+if __name__ == "__main__":
+    main()
