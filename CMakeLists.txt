@@ -81,6 +81,11 @@ add_test(NAME Figures.EveryFigureFromARunAndASweep
          COMMAND ${CMAKE_SOURCE_DIR}/tests/figures_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
 set_tests_properties(Figures.EveryFigureFromARunAndASweep PROPERTIES TIMEOUT 600)
 
+# The smoke sweep as a job array on a real single-node Slurm (Debian's slurm-wlm and munge; root).
+add_test(NAME Slurm.SweepRunsAsAJobArray
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_sweep_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
+set_tests_properties(Slurm.SweepRunsAsAJobArray PROPERTIES TIMEOUT 900 RUN_SERIAL ON SKIP_RETURN_CODE 77 LABELS slurm)
+
 if(SHEARJAM_BENCH)
   find_package(benchmark QUIET)
   file(GLOB SHEARJAM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
