@@ -81,6 +81,10 @@ add_test(NAME Figures.EveryFigureFromARunAndASweep
          COMMAND ${CMAKE_SOURCE_DIR}/tests/figures_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
 set_tests_properties(Figures.EveryFigureFromARunAndASweep PROPERTIES TIMEOUT 600)
 
+# Layers that hold: no include points down the table of docs/architecture.md.
+add_test(NAME Architecture.IncludesRespectTheLayers
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/layering_test.py ${CMAKE_SOURCE_DIR})
+
 # The smoke sweep as a job array on a real single-node Slurm (Debian's slurm-wlm and munge; root).
 add_test(NAME Slurm.SweepRunsAsAJobArray
          COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm_sweep_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
