@@ -65,7 +65,9 @@ TEST(EndToEnd, ReversalShowsFragility) {
   EXPECT_GT(first.strain, 0);
   EXPECT_TRUE(second.jammed());
   EXPECT_LT(second.strain, 0);  // it flowed back before jamming again: fragile
-  EXPECT_LT(second.Zmin, first.Z);
+  // The paper's fragility claim (Fig. 2d, 3b): the reversal breaks the network below isostaticity
+  // (Z = 3 for mu = inf) before it rebuilds, not merely below the first jammed state's Z.
+  EXPECT_LT(second.Zmin, 3.0);
   EXPECT_TRUE(r.result.stages[2].jammed());  // sigma = 0: the motion stops
   EXPECT_EQ(r.result.counters.restarts, 2);  // one restart per stress change
 }

@@ -48,6 +48,7 @@ void expectBounded(const Outcome& o, Real overlapBound) {
 
 TEST(Stability, NearIsotropicJammingMuInfinity) {
   const Outcome o = runHardCase({"system.area_fraction=0.86"});
+  ASSERT_EQ(o.result.stages.size(), 3u);
   for (const StageResult& s : o.result.stages) EXPECT_TRUE(s.jammed());
   // Above isotropic jamming the initial state is the relaxed minimum-overlap packing, compressed
   // by 0.05 a already (measured 0.0528 a over the run, the generator's own overlap).
