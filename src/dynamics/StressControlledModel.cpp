@@ -274,9 +274,7 @@ bool StressControlledModel::newtonSetup(Real, const Real* y, Real gamma, bool ja
 void StressControlledModel::newtonSolve(Real* b) { newton_->solve(b); }
 
 void StressControlledModel::errorWeights(const Real*, Real rtol, Real* w) const {
-  std::vector<bool> owned(layout_.springCapacity);
-  for (Index s = 0; s < layout_.springCapacity; ++s) owned[s] = slots_.owner(s).i >= 0;
-  fillErrorWeights(layout_, scales_, scene_.radius, owned, box_.ly(), rtol, w);
+  fillErrorWeights(layout_, scales_, scene_.radius, slots_, box_.ly(), rtol, w);
   springTolerance_ = rtol * scales_.spring;
 }
 

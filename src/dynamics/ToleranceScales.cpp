@@ -5,9 +5,9 @@
 namespace shearjam {
 
 void fillErrorWeights(const StateLayout& layout, const ToleranceScales& scales, const std::vector<Real>& radius,
-                      const std::vector<bool>& ownedSlot, Real boxHeight, Real rtol, Real* w) {
+                      const SpringSlots& slots, Real boxHeight, Real rtol, Real* w) {
   Index counted = 3 * layout.particles + 1;
-  for (Index s = 0; s < layout.springCapacity; ++s) counted += ownedSlot[s] ? 1 : 0;
+  for (Index s = 0; s < layout.springCapacity; ++s) counted += slots.owner(s).i >= 0 ? 1 : 0;
   // sum over counted components / counted = (sum over all, with this factor squared) / size.
   const Real undilute = std::sqrt(static_cast<Real>(layout.size()) / static_cast<Real>(counted));
   const Real position = undilute / (rtol * scales.position);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "shearjam/core/ParameterDecl.hpp"
+#include "shearjam/dynamics/SpringSlots.hpp"
 #include "shearjam/dynamics/StateLayout.hpp"
 
 namespace shearjam {
@@ -28,10 +29,10 @@ struct ToleranceScales {
   Real imageShift = 1;  // a: the strain's tolerance is rtol imageShift / L_y
 };
 
-// w (length layout.size()) for the relative tolerance rtol. `radius` per particle; `ownedSlot`
-// per spring slot (true when a listed pair owns it); boxHeight L_y.
+// w (length layout.size()) for the relative tolerance rtol. `radius` per particle; `slots` says
+// which spring slots a listed pair owns; boxHeight L_y.
 void fillErrorWeights(const StateLayout& layout, const ToleranceScales& scales, const std::vector<Real>& radius,
-                      const std::vector<bool>& ownedSlot, Real boxHeight, Real rtol, Real* w);
+                      const SpringSlots& slots, Real boxHeight, Real rtol, Real* w);
 
 // The case-file keys of the scales (see docs/case-file.md).
 std::vector<ParameterDecl> toleranceParameters();
