@@ -16,10 +16,13 @@ struct StageAtRtol {
   long steps = 0;
 };
 
-// One stage of stress +1 to strain 0.005 from the default case's configuration at phi = 0.80,
-// mu = inf, N = 64; it ends at the strain limit, so every tolerance ends at the same strain.
+// One stage of stress +1 to strain 1e-4 from the default case's configuration at phi = 0.86 (above
+// isotropic jamming: the relaxed minimum-overlap state, a loaded contact network with Z ~ 4.3; below
+// it the contact-free start has no contact within so short a strain), mu = inf, N = 64. It ends at
+// the strain limit, before the state jams at strain 1.7e-4, so every tolerance ends at the same
+// strain.
 StageAtRtol runAt(const char* rtol) {
-  testing::UserCaseRun user({"system.area_fraction=0.80", "protocol.stage=1", "protocol.max_strain=0.005",
+  testing::UserCaseRun user({"system.area_fraction=0.86", "protocol.stage=1", "protocol.max_strain=1e-4",
                              std::string("integrator.rtol=") + rtol});
   const ProtocolResult r = user.run();
   EXPECT_EQ(r.stages.at(0).end, StageEnd::StrainLimit) << "rtol " << rtol;
