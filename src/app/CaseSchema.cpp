@@ -31,7 +31,7 @@ io::Schema build() {
                   return c.offOrRealOrInfinity("effects", "friction").has_value() && on(c, "contact");
                 }});
   s.addSection({"protocol", "The stress programme (model.md §7).", "", {}});
-  s.addSection({"integrator", "CVODE (BDF) settings.", "", {}});
+  s.addSection({"integrator", "Time integration: CVODE (BDF, the default) or explicit Euler.", "", {}});
   s.addSection({"output", "What is written, and how often.", "", {}});
 
   for (const auto& d : packingParameters()) s.add(d);

@@ -31,6 +31,11 @@ RunSetup setupFromCase(const io::Case& c) {
   } else if (mu) {
     throw InputError(c.sourceName() + ": [effects] friction: friction needs contacts (effects.contact = on) or friction = off");
   }
+  s.integrator.method = c.string("integrator", "method") == "explicit_euler" ? integrate::Method::ExplicitEuler
+                                                                             : integrate::Method::Bdf;
+  s.integrator.maxDisplacement = c.real("integrator", "max_displacement");
+  if (s.integrator.method == integrate::Method::ExplicitEuler)
+    s.integrator.maxStep = c.real("integrator", "explicit_max_step");
   s.integrator.rtol = c.real("integrator", "rtol");
   s.integrator.maxOrder = static_cast<int>(c.integer("integrator", "max_order"));
   s.integrator.maxNonlinearIterations = static_cast<int>(c.integer("integrator", "max_nonlinear_iterations"));

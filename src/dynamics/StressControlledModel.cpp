@@ -278,6 +278,19 @@ void StressControlledModel::errorWeights(const Real*, Real rtol, Real* w) const 
   springTolerance_ = rtol * scales_.spring;
 }
 
+Real StressControlledModel::displacementRate(const Real* y, const Real* ydot) const {
+  // The explicit scheme's cap bounds how far anything moves relative to its neighbours in a step
+  // (the paper's 1e-3 a): the non-affine motion, the springs (tangential displacements) and the
+  // shear across the largest particle.
+  const Real gdot = ydot[layout_.strain()];
+  const Real largestRadius = *std::max_element(scene_.radius.begin(), scene_.radius.end());
+  Real rate = std::abs(gdot) * largestRadius;
+  for (Index i = 0; i < layout_.particles; ++i)  // ydot_x = V_x + gdot y (as computeEvaluation builds it)
+    rate = std::max(rate, std::hypot(ydot[layout_.x(i)] - gdot * y[layout_.y(i)], ydot[layout_.y(i)]));
+  for (Index slot = 0; slot < layout_.springCapacity; ++slot) rate = std::max(rate, std::abs(ydot[layout_.spring(slot)]));
+  return rate;
+}
+
 Index StressControlledModel::numRoots() const {
   const bool springRoots = friction_ && friction_->finiteFriction();
   return RootIndex::firstSpring + (springRoots ? 2 * layout_.springCapacity : 0);

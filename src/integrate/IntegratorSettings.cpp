@@ -3,7 +3,23 @@
 namespace shearjam::integrate {
 
 std::vector<ParameterDecl> integratorParameters() {
-  return {realParameter("integrator", "rtol", "", "1e-4", 1e-14, 0.1, "relative tolerance"),
+  ParameterDecl method;
+  method.section = "integrator";
+  method.key = "method";
+  method.type = ParamType::Choice;
+  method.defaultValue = "bdf";
+  method.choices = {"bdf", "explicit_euler"};
+  method.help = "bdf: CVODE's adaptive BDF with Newton (KLU); explicit_euler: forward Euler with the step "
+                "capped by max_displacement, the paper's scheme, kept as a baseline (the tolerance keys do not apply)";
+  return {method,
+          realParameter("integrator", "max_displacement", "a", "1e-3", 0, 1,
+                        "explicit_euler: largest relative displacement per step (non-affine motion, springs, "
+                        "shear across the largest particle)", true),
+          realParameter("integrator", "explicit_max_step", "t0", "0.01", 0, {},
+                        "explicit_euler: largest step. The cap alone is unstable once the motion stops "
+                        "(k_n = 150, phi = 0.86: a limit cycle at h = 0.039, none at 0.02); scale it as 1.5/k_n",
+                        true),
+          realParameter("integrator", "rtol", "", "1e-4", 1e-14, 0.1, "relative tolerance"),
           integerParameter("integrator", "max_order", "5", 1, 5, "largest BDF order"),
           integerParameter("integrator", "max_nonlinear_iterations", "6", 1, 50,
                            "Newton iterations per step before a failure"),

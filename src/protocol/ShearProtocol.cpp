@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "shearjam/core/Errors.hpp"
-#include "shearjam/integrate/CvodeIntegrator.hpp"
+#include "shearjam/integrate/Stepper.hpp"
 #include "shearjam/protocol/JamConfirmation.hpp"
 
 namespace shearjam {
@@ -46,7 +46,8 @@ ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<S
   position_ = from;
   // The builds of the model's set-up (makeState) belong to whoever built it, not to this run.
   buildsAtStart_ = model_.pairListBuilds();
-  integrate::CvodeIntegrator integrator(model_, settings_);
+  const std::unique_ptr<integrate::Stepper> stepper = integrate::makeStepper(model_, settings_);
+  integrate::Stepper& integrator = *stepper;
   integrator_ = &integrator;
   // However this ends (a numerical failure throws), the integrator's work goes into the position
   // and the pointer to it does not outlive it: a checkpoint after a failure reads both.
@@ -102,7 +103,7 @@ void ShearProtocol::fillStageResult(StageResult& r, const Sample& s) const {
   r.unconfirmedJams = position_.jam.unconfirmed;
 }
 
-std::optional<StageResult> ShearProtocol::runStage(integrate::CvodeIntegrator& integrator, bool fresh) {
+std::optional<StageResult> ShearProtocol::runStage(integrate::Stepper& integrator, bool fresh) {
   const Real stress = plan_.stresses[position_.stage];
   model_.setImposedStress(stress);
   RootSettings& roots = model_.rootSettings();
@@ -136,7 +137,7 @@ std::optional<StageResult> ShearProtocol::runStage(integrate::CvodeIntegrator& i
       throw NumericalError("the step budget of " + std::to_string(plan_.maxSteps) +
                            " integrator steps (integrator.max_steps) is used up at t = " +
                            std::to_string(position_.time));
-    const integrate::CvodeIntegrator::StepResult step = integrator.step(tStop);
+    const integrate::StepResult step = integrator.step(tStop);
     ++r.steps;
     ++position_.steps;
     position_.stageSteps = r.steps;
@@ -147,7 +148,7 @@ std::optional<StageResult> ShearProtocol::runStage(integrate::CvodeIntegrator& i
     for (auto* o : observers_) o->onStep(position_.stage, step.t, stageStrain, e.shearRate, r.steps);
 
     bool candidate = false;
-    if (step.status == integrate::CvodeIntegrator::StepStatus::Root) {
+    if (step.status == integrate::StepStatus::Root) {
       const auto& found = step.rootsFound;
       if (found[RootIndex::jammed] != 0) {
         candidate = true;
@@ -161,7 +162,7 @@ std::optional<StageResult> ShearProtocol::runStage(integrate::CvodeIntegrator& i
           integrator.restart(step.t, edited.data());
         }
       }
-    } else if (step.status == integrate::CvodeIntegrator::StepStatus::StopTime) {
+    } else if (step.status == integrate::StepStatus::StopTime) {
       r.end = StageEnd::TimeLimit;
       ended = true;
     }

@@ -58,6 +58,9 @@ class StressControlledModel final : public integrate::OdeSystem {
   bool newtonSetup(Real t, const Real* y, Real gamma, bool jacobianOk) override;
   void newtonSolve(Real* b) override;
   void errorWeights(const Real* y, Real rtol, Real* w) const override;
+  // The fastest relative motion at y, in a per t0: the largest non-affine particle speed, the
+  // largest spring rate and |gdot| times the largest radius (the affine motion across a particle).
+  Real displacementRate(const Real* y, const Real* ydot) const override;
   Index numRoots() const override;
   void roots(Real t, const Real* y, Real* g) override;
   std::vector<int> rootDirections() const override;

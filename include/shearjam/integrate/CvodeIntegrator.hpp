@@ -16,13 +16,14 @@
 #include "shearjam/integrate/IntegratorSettings.hpp"
 #include "shearjam/integrate/OdeSystem.hpp"
 #include "shearjam/integrate/SolverCounters.hpp"
+#include "shearjam/integrate/Stepper.hpp"
 
 namespace shearjam::integrate {
 
-class CvodeIntegrator {
+class CvodeIntegrator final : public Stepper {
  public:
   CvodeIntegrator(OdeSystem& ode, IntegratorSettings settings);
-  ~CvodeIntegrator();
+  ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
   CvodeIntegrator(CvodeIntegrator&&) noexcept;
@@ -30,33 +31,23 @@ class CvodeIntegrator {
 
   // (Re)creates the CVODE memory for ode.size() unknowns at (t0, y0). Call again when the size
   // changed (CVODE 6.4 cannot resize, numerics.md "State"); counters are kept.
-  void initialize(Real t0, const Real* y0);
+  void initialize(Real t0, const Real* y0) override;
 
-  enum class StepStatus {
-    Step,     // an internal step was taken (or the end of the last one reported)
-    Root,     // a root function changed sign at t; see rootsFound
-    StopTime  // t == tStop
-  };
-  struct StepResult {
-    StepStatus status = StepStatus::Step;
-    Real t = 0;
-    // For a Root: per root function, +1 rising through zero, -1 falling, 0 not found
-    // (CVodeGetRootInfo). Empty otherwise.
-    std::vector<int> rootsFound;
-  };
+  using StepStatus = integrate::StepStatus;
+  using StepResult = integrate::StepResult;
 
   // Advances by one internal step without passing tStop (>= time()). If tStop lies inside the step
   // already taken (after a root return), the state there is interpolated instead. After every
   // state CVODE returns, calls ode.afterStep(t, y) and honours its StepRequest (restart:
   // CVodeReInit at t; maxStep: a bound that already applies to the next step).
-  StepResult step(Real tStop);
+  StepResult step(Real tStop) override;
 
   // CVodeReInit at (t, y) after a discontinuity of the right-hand side or an edit of the state
   // (y may be state()). Counts a restart.
-  void restart(Real t, const Real* y);
+  void restart(Real t, const Real* y) override;
 
-  const Real* state() const;  // y at time()
-  Real time() const;          // time of the last returned state
+  const Real* state() const override;  // y at time()
+  Real time() const override;          // time of the last returned state
   Index size() const;
 
   // Dense output inside the last internal step (CVodeGetDky, k = 0).
@@ -65,7 +56,7 @@ class CvodeIntegrator {
   // Replaces IntegratorSettings::maxStep (0: none); afterStep requests still tighten it.
   void setMaxStep(Real h);
 
-  SolverCounters counters() const;  // totals, including the live CVODE memory
+  SolverCounters counters() const override;  // totals, including the live CVODE memory
   Real lastStepSize() const;        // 0 before the first step
   int lastOrder() const;
 

@@ -1,12 +1,21 @@
 #pragma once
-// Options for CvodeIntegrator. Defaults follow CVODE's own where CVODE has one; maxSteps does not:
+// Options for the steppers (CvodeIntegrator, ExplicitEulerIntegrator). Defaults follow CVODE's own where CVODE has one; maxSteps does not:
 // CVODE's default of 500 steps per call is far too low for this model (numerics.md, "Tolerances").
 #include "shearjam/core/ParameterDecl.hpp"
 #include "shearjam/core/Types.hpp"
 
 namespace shearjam::integrate {
 
+enum class Method {
+  Bdf,           // CVODE, BDF with Newton (the default)
+  ExplicitEuler  // forward Euler with a displacement cap per step: the paper's scheme, a baseline
+};
+
 struct IntegratorSettings {
+  Method method = Method::Bdf;
+  // Explicit Euler: the largest displacement per step, in the units of OdeSystem::displacementRate
+  // (for the suspension: a). The step is h = maxDisplacement / rate, within maxStep.
+  Real maxDisplacement = 1e-3;
   // Relative tolerance; handed to OdeSystem::errorWeights, which owns the absolute part.
   Real rtol = 1e-6;
   // BDF order limit (1..5). Order 2 is as cheap as 5 at rtol >= 1e-5 and more robust on the

@@ -1,7 +1,9 @@
 #pragma once
-// The abstract ODE that CvodeIntegrator integrates. It knows nothing of particles: the physics side
+// The abstract ODE that the steppers (Stepper.hpp) integrate. It knows nothing of particles: the physics side
 // (dynamics/StressControlledModel) implements it. Three callbacks, as in SUNDIALS' own examples
 // (right-hand side, Newton linear system, roots), plus error weights and a per-step hook.
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "shearjam/core/Types.hpp"
@@ -38,6 +40,15 @@ class OdeSystem {
   // Error weights w_i for CVODE's weighted RMS norm; the usual choice is 1 / (rtol |y_i| + atol_i),
   // but a system may measure positions in physical units instead (numerics.md, "Tolerances").
   virtual void errorWeights(const Real* y, Real rtol, Real* w) const = 0;
+
+  // For explicit schemes: how fast the state moves at y with rates ydot, in the unit of the
+  // displacement cap per step (IntegratorSettings::maxDisplacement). By default the largest |ydot_i|;
+  // a system whose components have different units says which motion the cap bounds.
+  virtual Real displacementRate(const Real* /*y*/, const Real* ydot) const {
+    Real rate = 0;
+    for (Index i = 0; i < size(); ++i) rate = std::max(rate, std::abs(ydot[i]));
+    return rate;
+  }
 
   // Root functions g_k(t, y); CVODE locates their sign changes.
   virtual Index numRoots() const { return 0; }

@@ -15,7 +15,7 @@
 namespace shearjam {
 
 namespace integrate {
-class CvodeIntegrator;
+class Stepper;
 }
 
 struct StageResult {
@@ -110,7 +110,7 @@ class ShearProtocol {
 
  private:
   // nullopt when the stage pauses or stops before its end (status_ says which).
-  std::optional<StageResult> runStage(integrate::CvodeIntegrator& integrator, bool fresh);
+  std::optional<StageResult> runStage(integrate::Stepper& integrator, bool fresh);
   void fillStageResult(StageResult& r, const Sample& s) const;
   Sample sampleAt(const Real* y, Real t);
 
@@ -120,7 +120,7 @@ class ShearProtocol {
   std::vector<ProtocolObserver*> observers_;
   ProtocolPosition position_;
   std::vector<StageResult> finished_;
-  const integrate::CvodeIntegrator* integrator_ = nullptr;  // the one running, for counters
+  const integrate::Stepper* integrator_ = nullptr;  // the one running, for counters
   long pauseEvery_ = 0;
   std::function<bool()> stopRequested_;
   ProtocolStatus status_ = ProtocolStatus::Finished;
