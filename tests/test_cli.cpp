@@ -414,18 +414,69 @@ TEST_F(Cli, ShippedCaseFilesParse) {
   }
 }
 
+// Each shipped case runs, small and short but with its own stages and effects, and leaves the
+// outputs a user reads: summary.json with one entry per stage of the case at the stress it asks
+// for, each stage ended at its strain limit or jammed; run.json with the particle count asked for;
+// a time series covering every stage with finite values; a stage-end snapshot per stage.
 TEST_F(Cli, ShippedCaseFilesRun) {
+  constexpr double kMaxStrain = 0.001;
   for (const std::string& name : shippedCases()) {
     SCOPED_TRACE(name);
     const fs::path file = sourceDir() / "cases" / name;
-    const Outcome o = shearjam("run " + quoted(file.string()) +
-                               " --set system.particles=16 --set protocol.max_strain=0.001 --set protocol.stage=1"
-                               " --quiet --out " + quoted(name));
-    EXPECT_EQ(o.status, 0) << o.err;
-    EXPECT_TRUE(fs::exists(path(name) / "summary.json"));
+    const std::string overrides = " --set system.particles=16 --set protocol.max_strain=0.001";
+    const io::Case c = io::parseCaseFile(file.string(), app::caseSchema(),
+                                         {"system.particles=16", "protocol.max_strain=0.001"});
+    const std::vector<double> stress = c.reals("protocol", "stage");
+    const Outcome o = shearjam("run " + quoted(file.string()) + overrides + " --quiet --out " + quoted(name));
+    ASSERT_EQ(o.status, 0) << o.err;
+    const fs::path run = path(name);
+
+    ASSERT_TRUE(fs::exists(run / "summary.json"));
+    const io::Json summary = io::parseJson(readFile(run / "summary.json"), "summary.json");
+    const io::Json& stages = summary.at("stages");
+    ASSERT_TRUE(stages.is_array());
+    ASSERT_EQ(stages.size(), stress.size()) << "one summary entry per stage of the case";
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      const io::Json& st = stages[k];
+      SCOPED_TRACE("stage " + std::to_string(k));
+      EXPECT_EQ(st.at("stress").get<double>(), stress[k]);
+      const double strain = std::abs(st.at("strain").get<double>());
+      EXPECT_LE(strain, kMaxStrain + 1e-9);
+      if (!st.at("jammed").get<bool>()) {
+        EXPECT_NEAR(strain, kMaxStrain, 1e-6) << "ended neither jammed nor at the limit";
+      }
+      for (const char* key : {"Z", "Z_min", "rattlers", "max_overlap", "duration"}) {
+        expectMember(st, key, "stage");
+        if (st.contains(key)) {
+          EXPECT_TRUE(std::isfinite(st.at(key).get<double>())) << key;
+        }
+      }
+      EXPECT_GE(st.at("Z").get<double>(), 0);
+      EXPECT_LE(st.at("Z_min").get<double>(), st.at("Z").get<double>());
+      EXPECT_GT(st.at("duration").get<double>(), 0);
+    }
+    EXPECT_GT(summary.at("solver").at("steps").get<double>(), 0);
+
+    const io::Json runJson = io::parseJson(readFile(run / "run.json"), "run.json");
+    EXPECT_EQ(runJson.at("particles").get<double>(), 16);
+
+    const io::TsvData t = io::readTsv(run / "timeseries.tsv");
+    ASSERT_FALSE(t.rows.empty());
+    for (const auto& row : t.rows)
+      for (double value : row) EXPECT_TRUE(std::isfinite(value)) << "a time-series value is not finite";
+    const std::vector<double> stageColumn = t.column("stage");
+    for (std::size_t k = 0; k < stress.size(); ++k)
+      EXPECT_NE(std::find(stageColumn.begin(), stageColumn.end(), static_cast<double>(k)), stageColumn.end())
+          << "no time-series row for stage " << k;
+
+    int stageEnds = 0;
+    for (const auto& e : fs::directory_iterator(run / "snapshots"))
+      if (e.path().filename().string().find("_stage") != std::string::npos &&
+          e.path().extension() == ".xyz")
+        ++stageEnds;
+    EXPECT_EQ(stageEnds, static_cast<int>(stress.size()));
   }
 }
-
 
 // A numerical failure (here the step budget running out) writes a diagnostic and the last good
 // state, keeps the time series so far, exits with status 3 and leaves no partial file.

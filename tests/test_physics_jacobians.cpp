@@ -11,6 +11,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
 #include <functional>
 #include <ostream>
 #include <random>
@@ -112,9 +116,41 @@ struct Frozen {
   std::vector<Real> y;
 };
 
-Frozen makeFrozen(bool lubrication, int n, Real strain, Real imposed, Real engagement = 0) {
+// The sliding half of makeFrozen's finite-mu configuration. Returns false unless at least one
+// sliding slot rides the cone (ds/dt = +-cone rate), one follows v_t and one sticks.
+bool putEveryOtherContactSliding(Frozen& f) {
+  StressControlledModel& model = *f.model;
+  const Evaluation e = model.evaluate(f.y.data());
+  const auto& slotOf = model.springSlots().slotOf();
+  std::vector<Index> sliding;
+  int onCone = 0, followingVt = 0, contacts = 0;
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    if (slotOf[k] < 0 || e.pairs[k].gap >= 0 || contacts++ % 2 == 0) continue;
+    const Real s = f.y[model.layout().spring(slotOf[k])];
+    const Real excess = (s >= 0 ? 1 : -1) * e.slidingVelocity[k] - e.coneRate[k];
+    if (std::abs(excess) < 1e-3 * (std::abs(e.slidingVelocity[k]) + std::abs(e.coneRate[k]))) continue;
+    sliding.push_back(slotOf[k]);
+    (excess > 0 ? onCone : followingVt)++;
+  }
+  const int sticking = contacts - static_cast<int>(sliding.size());
+  if (onCone == 0 || followingVt == 0 || sticking == 0) return false;
+  std::vector<StressControlledModel::SpringRecord> records = model.springRecords(f.y.data());
+  for (auto& r : records) {
+    const auto it = std::lower_bound(model.pairList().pairs().begin(), model.pairList().pairs().end(), r.pair);
+    const Index slot = slotOf[it - model.pairList().pairs().begin()];
+    if (std::find(sliding.begin(), sliding.end(), slot) != sliding.end()) r.mode = SpringMode::Slide;
+  }
+  model.restoreSprings(records, f.y);
+  return true;
+}
+
+// With finite mu (no engagement ramp then) every other contact slot is put in the sliding mode,
+// restricted to contacts whose sliding rule is clear of its kink sgn(s) v_t = cone rate (a central
+// difference across the kink would mix the two branches); the rest stick.
+Frozen makeFrozen(bool lubrication, int n, Real strain, Real imposed, Real engagement = 0,
+                  Real mu = std::numeric_limits<Real>::infinity()) {
   for (unsigned seed = 1; seed < 200; ++seed) {
-    Scene scene = testing::withAllEffects(testing::bidisperseScene(n, 0.82, seed));
+    Scene scene = testing::withAllEffects(testing::bidisperseScene(n, 0.82, seed), mu);
     if (!lubrication) scene.lubrication.reset();
     scene.friction->engagementOverlap = engagement;
     scene.skin = 0.3;
@@ -145,6 +181,7 @@ Frozen makeFrozen(bool lubrication, int n, Real strain, Real imposed, Real engag
     for (std::size_t k = 0; k < slotOf.size(); ++k)
       if (slotOf[k] >= 0) f.y[f.model->layout().spring(slotOf[k])] = u(rng);
     f.model->setImposedStress(imposed);
+    if (std::isfinite(mu) && !putEveryOtherContactSliding(f)) continue;
     return f;
   }
   ADD_FAILURE() << "no suitable configuration";
@@ -217,21 +254,20 @@ Eigen::MatrixXd handContactJacobian(const StressControlledModel& model, const Ev
 struct Variant {
   bool lubrication;
   Real engagement;  // TangentialSpringParameters::engagementOverlap (0: no ramp)
+  Real mu = std::numeric_limits<Real>::infinity();  // finite: sticking and sliding slots
 };
-void PrintTo(const Variant& v, std::ostream* os) {
-  *os << (v.lubrication ? "lubrication on" : "lubrication off") << ", engagement overlap " << v.engagement;
-}
 std::string describe(const Variant& v) {
   return std::string(v.lubrication ? "lubrication on" : "lubrication off") + ", engagement overlap " +
-         std::to_string(v.engagement);
+         std::to_string(v.engagement) + ", mu " + std::to_string(v.mu);
 }
+void PrintTo(const Variant& v, std::ostream* os) { *os << describe(v); }
 
 class ModelJacobians : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(ModelJacobians, ContactForceVectorAgainstFiniteDifferences) {
   const Variant v = GetParam();
   const bool lubrication = v.lubrication;
-  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement);
+  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement, v.mu);
   ASSERT_TRUE(f.model);
   StressControlledModel& model = *f.model;
   const Eigen::MatrixXd K = handContactJacobian(model, model.evaluate(f.y.data()));
@@ -258,7 +294,7 @@ Eigen::MatrixXd dense(const linalg::CscMatrix& m) {
 TEST_P(ModelJacobians, NewtonMatrixBlocks) {
   const Variant v = GetParam();
   const bool lubrication = v.lubrication;
-  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement);
+  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement, v.mu);
   ASSERT_TRUE(f.model);
   StressControlledModel& model = *f.model;
   const StateLayout& L = model.layout();
@@ -308,25 +344,42 @@ TEST_P(ModelJacobians, NewtonMatrixBlocks) {
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(L.springCapacity, n);
   Eigen::MatrixXd springRows = Eigen::MatrixXd::Zero(L.springCapacity, n);
   for (Index s = 0; s < L.springCapacity; ++s) springRows(s, L.spring(s)) = 1 + gamma / 1e-3;
+  // A sliding slot on the cone branch (finite mu, sgn(s) v_t > cone rate) follows sgn(s) times the
+  // cone rate (mu / k_t) dF_n/dt = c n.(dr/dt), c = -mu k_n / k_t, instead of v_t.
   const auto& slotOf = model.springSlots().slotOf();
-  int sticking = 0;
+  int following = 0, onCone = 0;
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
     const Index slot = slotOf[k];
     if (slot < 0 || g.gap >= 0) continue;
-    ++sticking;
-    P(slot, L.x(g.i)) = -g.t.x;
-    P(slot, L.y(g.i)) = -g.t.y;
-    P(slot, L.angle(g.i)) = -g.ai;
-    P(slot, L.x(g.j)) = g.t.x;
-    P(slot, L.y(g.j)) = g.t.y;
-    P(slot, L.angle(g.j)) = -g.aj;
-    P(slot, sc) = -g.image * model.box().ly() * g.t.x;
+    const Real s = f.y[L.spring(slot)], sign = s >= 0 ? 1 : -1;
+    const bool cone = model.springMode(slot) == SpringMode::Slide && sign * e.slidingVelocity[k] > e.coneRate[k];
+    if (cone) {
+      ++onCone;
+      const Real c = -sign * v.mu * model.contact()->stiffness() / model.friction()->parameters().stiffness;
+      P(slot, L.x(g.i)) = -c * g.n.x;
+      P(slot, L.y(g.i)) = -c * g.n.y;
+      P(slot, L.x(g.j)) = c * g.n.x;
+      P(slot, L.y(g.j)) = c * g.n.y;
+      P(slot, sc) = -c * g.image * model.box().ly() * g.n.x;
+    } else {
+      ++following;
+      P(slot, L.x(g.i)) = -g.t.x;
+      P(slot, L.y(g.i)) = -g.t.y;
+      P(slot, L.angle(g.i)) = -g.ai;
+      P(slot, L.x(g.j)) = g.t.x;
+      P(slot, L.y(g.j)) = g.t.y;
+      P(slot, L.angle(g.j)) = -g.aj;
+      P(slot, sc) = -g.image * model.box().ly() * g.t.x;
+    }
     springRows(slot, L.spring(slot)) = 1;
     const Eigen::RowVectorXd G = Jfd.row(L.spring(slot)) - P.row(slot) * Jfd;
     springRows.row(slot) -= P.row(slot) + gamma * G;
   }
-  ASSERT_GT(sticking, 0);
+  ASSERT_GT(following, 0);
+  if (std::isfinite(v.mu)) {
+    ASSERT_GT(onCone, 0) << "no sliding slot on the cone branch";
+  }
   // The P entries are exact; G comes from differences (error ~1e-9 of |J| ~ 1e2, times g).
   EXPECT_LT((M.middleRows(np, L.springCapacity) - springRows).norm() / springRows.norm(), kFdTolerance)
       << what;
@@ -364,26 +417,81 @@ TEST_P(ModelJacobians, NewtonMatrixBlocks) {
   }
 }
 
-// newtonSolve against a dense finite-difference Jacobian of rhs. Without lubrication R is constant,
-// R_FE = 0 and sigma_P = 1, and NewtonSystem.hpp neglects nothing else (the geometric part dP/dy of
-// the spring rows is kept): for d random and b = (I - g J_fd) d, newtonSolve(b) must return d to the
-// accuracy of the differences. With lubrication dR/dy is neglected by design: reported, not asserted.
+// The state rates of model.md §5 with the hydrodynamics frozen at a base state: R, R_FE:E_hat and
+// sigma_P taken from the base evaluation, everything else (the pair geometry, the contact forces
+// and their stresslet, the spring laws and modes) at y. This is the function whose Jacobian the
+// Newton matrix holds (NewtonSystem.hpp neglects dR/dy, d(R_FE)/dy and dsigma_P/dy by design);
+// without lubrication it is the model's rhs itself (R is the constant drag, R_FE = 0, sigma_P = 1).
+class FrozenHydrodynamicsRates {
+ public:
+  FrozenHydrodynamicsRates(StressControlledModel& model, const std::vector<Real>& base) : model_(model) {
+    const Evaluation& e = model.evaluate(base.data());
+    resistance_.compute(Eigen::MatrixXd(model.resistance().matrix()));
+    strainForcing_ = e.strainForcing;
+    velocityUnitRate_ = e.velocityUnitRate;
+    unitRateStress_ = e.unitRateStressXY;
+  }
+
+  Eigen::VectorXd operator()(const std::vector<Real>& y) const {
+    const Evaluation& e = model_.evaluate(y.data());
+    const StateLayout& L = model_.layout();
+    const Eigen::VectorXd Vc = resistance_.solve(e.contactForce);
+    const Real toStress = 6 * M_PI / model_.box().area();
+    const Real sigmaI = e.contactStressXY - toStress * Vc.dot(strainForcing_);
+    const Real gdot = (e.imposedStress - sigmaI) / unitRateStress_;
+    const Eigen::VectorXd V = Vc + gdot * velocityUnitRate_;
+    Eigen::VectorXd rates(L.size());
+    for (Index i = 0; i < L.particles; ++i) {
+      rates(L.x(i)) = V(3 * i) + gdot * y[L.y(i)];
+      rates(L.y(i)) = V(3 * i + 1);
+      rates(L.angle(i)) = V(3 * i + 2) - 0.5 * gdot;
+    }
+    rates(L.strain()) = gdot;
+    const TangentialSpring& friction = *model_.friction();
+    for (Index s = 0; s < L.springCapacity; ++s) rates(L.spring(s)) = -y[L.spring(s)] / friction.parameters().relaxationTime;
+    const auto& slotOf = model_.springSlots().slotOf();
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      const PairGeometry& g = e.pairs[k];
+      const Index slot = slotOf[k];
+      if (slot < 0 || g.gap >= 0) continue;
+      PairVector pairRates;
+      pairRates << rates.segment<3>(3 * g.i), rates.segment<3>(3 * g.j);
+      const Real vt = friction.slidingVelocity(g).apply(pairRates, gdot);
+      const Real cone = friction.coneRate(g, model_.contact()->stiffness()).apply(pairRates, gdot);
+      rates(L.spring(slot)) = TangentialSpring::springRate(model_.springMode(slot), y[L.spring(slot)], vt, cone);
+    }
+    return rates;
+  }
+
+ private:
+  StressControlledModel& model_;
+  Eigen::LLT<Eigen::MatrixXd> resistance_;
+  Eigen::VectorXd strainForcing_, velocityUnitRate_;
+  Real unitRateStress_ = 1;
+};
+
+// newtonSolve against a dense finite-difference Jacobian J_fd of the rates with the hydrodynamics
+// frozen (above): for d random and b = (I - g J_fd) d, newtonSolve(b) must return d to the accuracy
+// of the differences. Nothing else is neglected (the geometric part dP/dy of the spring rows is
+// kept), so this checks every block, the bordered stress row and column, and the transformation
+// of b, sticking and sliding springs included.
+//
+// Before, the lubricated variants compared against the differences of the full rhs, whose dR/dy
+// part the Newton matrix leaves out by design: the measured |x - d| / |d| of 6e-3 (g = 1e-3) and
+// 6e-2 (g = 1e-2) grew like g and were that neglected term, not an error; they were only printed.
 TEST_P(ModelJacobians, NewtonSolveInvertsFiniteDifferenceNewtonMatrix) {
   const Variant v = GetParam();
-  const bool lubrication = v.lubrication;
   for (Real gamma : {1e-3, 1e-2}) {
-    Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement);
+    Frozen f = makeFrozen(v.lubrication, 16, 0.37, 1.0, v.engagement, v.mu);
     ASSERT_TRUE(f.model);
     StressControlledModel& model = *f.model;
     const Index n = model.size();
-    const Eigen::MatrixXd Jfd = fdJacobian(
-        f.y,
-        [&](const std::vector<Real>& y) {
-          Eigen::VectorXd r(n);
-          model.rhs(0, y.data(), r.data());
-          return r;
-        },
-        model.layout().strain());
+    const FrozenHydrodynamicsRates frozen(model, f.y);
+    // At the base state the frozen rates are the model's.
+    Eigen::VectorXd rhs(n);
+    model.rhs(0, f.y.data(), rhs.data());
+    ASSERT_LT((frozen(f.y) - rhs).norm(), 1e-10 * rhs.norm()) << describe(v);
+    const Eigen::MatrixXd Jfd = fdJacobian(f.y, frozen, model.layout().strain());
     std::mt19937 rng(3);
     std::uniform_real_distribution<Real> u(-1, 1);
     Eigen::VectorXd d(n);
@@ -392,29 +500,29 @@ TEST_P(ModelJacobians, NewtonSolveInvertsFiniteDifferenceNewtonMatrix) {
     model.newtonSetup(0, f.y.data(), gamma, false);
     model.newtonSolve(b.data());
     const Real err = (b - d).norm() / d.norm();
-    // The same with the particle and spring parts of J flipped in sign: what a sign error costs.
+    // The same with J flipped in sign: what a sign error costs.
     Eigen::VectorXd bWrong = d + gamma * Jfd * d;
     model.newtonSolve(bWrong.data());
     const Real wrong = (bWrong - d).norm() / d.norm();
     std::cout << "[ newton  ] " << describe(v) << ", gamma " << gamma << ": |x - d| / |d| = " << err
               << "  (with J -> -J: " << wrong << ", gamma |J_fd| = " << gamma * Jfd.norm() << ")\n";
-    if (!lubrication) {
-      // Measured ~1e-10 (finite-difference error amplified by the solve); a sign error in any
-      // block gives O(1) (the J -> -J line), dropping the dP/dy term gave ~1e-4..1e-3.
-      EXPECT_LT(err, 1e-6) << describe(v) << ", gamma " << gamma;
-      EXPECT_GT(wrong, 1e-2);
-    }
+    // Measured ~1e-10 (finite-difference error amplified by the solve); a sign error in any block
+    // gives O(1) (the J -> -J line), dropping the dP/dy term gave ~1e-4..1e-3.
+    EXPECT_LT(err, 1e-6) << describe(v) << ", gamma " << gamma;
+    EXPECT_GT(wrong, 1e-2) << describe(v) << ", gamma " << gamma;
   }
 }
 
 // The engagement ramp (TangentialSpringParameters::engagementOverlap, d_e = 0.05 so that most
-// contacts of the frozen configuration, with overlaps up to 0.04, are on it) in its own cases.
+// contacts of the frozen configuration, with overlaps up to 0.04, are on it) in its own cases; the
+// finite friction (mu = 0.5, where the ramp does not apply) with sticking and sliding slots.
 INSTANTIATE_TEST_SUITE_P(Variants, ModelJacobians,
                          ::testing::Values(Variant{false, 0}, Variant{true, 0}, Variant{false, 0.05},
-                                           Variant{true, 0.05}),
+                                           Variant{true, 0.05}, Variant{false, 0, 0.5}, Variant{true, 0, 0.5}),
                          [](const ::testing::TestParamInfo<Variant>& info) {
                            return std::string(info.param.lubrication ? "Lubrication" : "NoLubrication") +
-                                  (info.param.engagement > 0 ? "EngagementRamp" : "NoRamp");
+                                  (info.param.engagement > 0 ? "EngagementRamp" : "NoRamp") +
+                                  (std::isfinite(info.param.mu) ? "FiniteFriction" : "");
                          });
 
 }  // namespace

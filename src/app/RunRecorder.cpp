@@ -94,7 +94,10 @@ void RunRecorder::writeSnapshot(const Sample& s, const std::string& label) {
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
     if (g.gap >= 0) continue;
-    const Real fn = model_.contact()->normalForce(g);
+    // With effects.contact = off an overlapping pair is a contact of the geometry (it counts for Z
+    // and the rattlers) that carries no force: there is no contact law to ask.
+    const auto& contactLaw = model_.contact();
+    const Real fn = contactLaw ? contactLaw->normalForce(g) : 0;
     Real ft = 0;  // along t, on i
     if (const auto& fr = model_.friction()) {
       const PairVector f = fr->force(g, model_.springValue(e.state.data(), k));

@@ -17,116 +17,152 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
   shearRate_ = e.shearRate;
   patternVersion_ = patternVersion;
   const auto& friction = model.friction();
-  const auto& contact = model.contact();
   relaxationRate_ = friction ? 1 / friction->parameters().relaxationTime : 0;
+  freezeHydrodynamics(model, e, patternVersion);
 
+  gradient_ = Eigen::VectorXd::Zero(n_);
+  forceByStrain_ = Eigen::VectorXd::Zero(3 * particles_);
+  contacts_.clear();
+  springRows_.assign(springs_, SpringRow{});
+  if (model.contact()) {
+    // d gdot / dy = -(d sigma_I / dy) / sigma_P, sigma_I = (6 pi / A)(W_xy - V_c . R_FE:E_hat).
+    const Real rateByStresslet = -stressletToStress(model.box().area()) / e.unitRateStressXY;
+    const auto& slotOf = model.springSlots().slotOf();
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      const PairGeometry& g = e.pairs[k];
+      const Index slot = friction ? slotOf[k] : -1;
+      Vec2 force;  // contact force on i, normal plus spring
+      contacts_.push_back(contactBlock(model, e, g, slot, force));
+      if (NormalContact::inContact(g)) {
+        addRateGradient(L, e, g, contacts_.back(), force, rateByStresslet);
+        addForceByStrain(g, contacts_.back());
+      }
+      if (slot >= 0) springRows_[slot] = springRow(model, e, k, slot);
+    }
+  }
+  linearised_ = true;
+}
+
+// What the Newton matrix keeps frozen (NewtonSystem.hpp: dR/dy, d(R_FE)/dy, dsigma_P/dy are
+// neglected): R itself and c = R_FE:E_hat + R u_hat with u_hat = (y_i, 0, -1/2) per particle.
+void NewtonSystem::freezeHydrodynamics(const StressControlledModel& model, const Evaluation& e,
+                                       long patternVersion) {
+  const StateLayout& L = model.layout();
   R_ = model.resistance().matrix();
   // R's order knows the pair graph only when lubrication puts the pairs into R; without it R is
   // block diagonal, and KLU orders the contact pattern itself.
   if (patternVersion != builtPatternVersion_)
     klu_.setOrdering(model.lubrication() ? eliminationOrder(model.resistance().ordering()) : std::vector<long>{});
-  // c = R_FE:E_hat + R u_hat with u_hat = (y_i, 0, -1/2) per particle.
   Eigen::VectorXd uhat = Eigen::VectorXd::Zero(3 * particles_);
   for (Index i = 0; i < particles_; ++i) {
     uhat(3 * i) = e.state[L.y(i)];
     uhat(3 * i + 2) = -0.5;
   }
   c_ = e.strainForcing + R_ * uhat;
+}
 
-  gradient_ = Eigen::VectorXd::Zero(n_);
-  forceByStrain_ = Eigen::VectorXd::Zero(3 * particles_);
-  contacts_.clear();
-  springRows_.assign(springs_, SpringRow{});
-  const auto& slotOf = model.springSlots().slotOf();
-  // d gdot / dy = -(d sigma_I / dy) / sigma_P, sigma_I = (6 pi / A)(W_xy - V_c . R_FE:E_hat).
-  const Real rateByStresslet = -stressletToStress(model.box().area()) / e.unitRateStressXY;
-  const Eigen::VectorXd& Vh = e.velocityUnitRate;
-  if (contact) {
-    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-      const PairGeometry& g = e.pairs[k];
-      ContactBlock b;
-      b.i = g.i;
-      b.j = g.j;
-      b.image = g.image;
-      b.ai = g.ai;
-      b.aj = g.aj;
-      b.slot = friction ? slotOf[k] : -1;
-      const bool touching = NormalContact::inContact(g);
-      Vec2 F = contact->forceOnI(g);
-      if (touching) {
-        b.forceJacobian = contact->forceJacobian(g);
-        if (b.slot >= 0) {
-          const Real s = e.state[L.spring(b.slot)];
-          const Eigen::Matrix2d Js = friction->forceJacobian(g, s);
-          b.forceJacobian += Js;
-          // T_a = a_a k_t s e(d): dT_a/dr = a_a t^T J_spring (t^T J_spring picks the ramp term).
-          b.torqueJacobian = Eigen::RowVector2d(g.t.x, g.t.y) * Js;
-          b.forceBySpring = friction->forceDerivative(g);
-          const PairVector fs = friction->force(g, s);
-          F += Vec2{fs(0), fs(1)};
-        }
-        // d gdot / dy = -(6 pi / (A sigma_P)) (dW_xy/dy - K^T V_h), W_xy = (r_x F_y + r_y F_x) / 2.
-        const Eigen::Matrix2d& J = b.forceJacobian;
-        Eigen::RowVector2d dW(0.5 * F.y, 0.5 * F.x);
-        dW += 0.5 * (g.r.x * J.row(1) + g.r.y * J.row(0));
-        const Eigen::RowVector2d dVF =
-            (Eigen::Vector2d(Vh(3 * g.i), Vh(3 * g.i + 1)) - Eigen::Vector2d(Vh(3 * g.j), Vh(3 * g.j + 1)))
-                .transpose() * J +
-            (Vh(3 * g.i + 2) * g.ai + Vh(3 * g.j + 2) * g.aj) * b.torqueJacobian;
-        const Eigen::RowVector2d dr = rateByStresslet * (dW - dVF);
-        gradient_(L.x(g.j)) += dr(0);
-        gradient_(L.y(g.j)) += dr(1);
-        gradient_(L.x(g.i)) -= dr(0);
-        gradient_(L.y(g.i)) -= dr(1);
-        gradient_(L.strain()) += -g.image * boxHeight_ * dr(0);
-        if (b.slot >= 0) {
-          const PairVector& dFds = b.forceBySpring;
-          const Real dWds = 0.5 * (g.r.x * dFds(1) + g.r.y * dFds(0));
-          PairVector vh;
-          vh << Vh.segment<3>(3 * g.i), Vh.segment<3>(3 * g.j);
-          gradient_(L.spring(b.slot)) += rateByStresslet * (dWds - vh.dot(dFds));
-        }
-        // d F / d gamma through the image shift: dr/dgamma = -m L_y x_hat.
-        const Eigen::Vector2d dFi = -g.image * boxHeight_ * J.col(0);
-        forceByStrain_.segment<2>(3 * g.i) += dFi;
-        forceByStrain_.segment<2>(3 * g.j) -= dFi;
-        forceByStrain_(3 * g.i + 2) += -g.image * boxHeight_ * g.ai * b.torqueJacobian(0);
-        forceByStrain_(3 * g.j + 2) += -g.image * boxHeight_ * g.aj * b.torqueJacobian(0);
-      }
-      contacts_.push_back(b);
-      if (b.slot >= 0) {
-        SpringRow& row = springRows_[b.slot];
-        row.i = g.i;
-        row.j = g.j;
-        row.followsVelocity = touching;
-        if (touching) {
-          const SpringMode mode = model.springMode(b.slot);
-          const Real s = e.state[L.spring(b.slot)];
-          const bool cone = friction->finiteFriction() &&
-                            TangentialSpring::coneBranchActive(mode, s, e.slidingVelocity[k], e.coneRate[k]);
-          row.row = cone ? friction->coneRate(g, contact->stiffness()) : friction->slidingVelocity(g);
-          // Relative velocity of the pair w = dr/dt; v_t = t.w - ..., cone rate = c n.w, with
-          // dt/dr = -n t^T / r and dn/dr = t t^T / r.
-          const Real wx = e.rates(L.x(g.j)) - e.rates(L.x(g.i)) - g.image * boxHeight_ * e.shearRate;
-          const Real wy = e.rates(L.y(g.j)) - e.rates(L.y(g.i));
-          const Eigen::RowVector2d tT(g.t.x, g.t.y);
-          if (cone) {
-            const Real c = -friction->parameters().friction * contact->stiffness() / friction->parameters().stiffness;
-            row.geometric = c * (g.t.x * wx + g.t.y * wy) / g.distance * tT;
-          } else {
-            row.geometric = -(g.n.x * wx + g.n.y * wy) / g.distance * tT;
-          }
-          row.image = g.image;
-          if (cone && s < 0) {
-            row.row.onParticles = -row.row.onParticles;
-            row.row.onStrain = -row.row.onStrain;
-            row.geometric = -row.geometric;
-          }
-        }
-      }
-    }
+// The derivatives of one listed pair's contact force (zero out of contact: the block is kept so
+// that the pattern stays fixed). `force` returns the pair's force on i, normal plus spring.
+NewtonSystem::ContactBlock NewtonSystem::contactBlock(const StressControlledModel& model, const Evaluation& e,
+                                                      const PairGeometry& g, Index slot, Vec2& force) const {
+  const StateLayout& L = model.layout();
+  const auto& friction = model.friction();
+  ContactBlock b;
+  b.i = g.i;
+  b.j = g.j;
+  b.image = g.image;
+  b.ai = g.ai;
+  b.aj = g.aj;
+  b.slot = slot;
+  force = model.contact()->forceOnI(g);
+  if (!NormalContact::inContact(g)) return b;
+  b.forceJacobian = model.contact()->forceJacobian(g);
+  if (b.slot >= 0) {
+    const Real s = e.state[L.spring(b.slot)];
+    const Eigen::Matrix2d Js = friction->forceJacobian(g, s);
+    b.forceJacobian += Js;
+    // T_a = a_a k_t s e(d): dT_a/dr = a_a t^T J_spring (t^T J_spring picks the ramp term).
+    b.torqueJacobian = Eigen::RowVector2d(g.t.x, g.t.y) * Js;
+    b.forceBySpring = friction->forceDerivative(g);
+    const PairVector fs = friction->force(g, s);
+    force += Vec2{fs(0), fs(1)};
   }
-  linearised_ = true;
+  return b;
+}
+
+// A touching pair's part of d gdot / dy = -(6 pi / (A sigma_P)) (dW_xy/dy - K^T V_h), with
+// W_xy = (r_x F_y + r_y F_x) / 2 and V_h the unit-rate velocities (the bordered last row).
+void NewtonSystem::addRateGradient(const StateLayout& L, const Evaluation& e, const PairGeometry& g,
+                                   const ContactBlock& b, Vec2 force, Real rateByStresslet) {
+  const Eigen::VectorXd& Vh = e.velocityUnitRate;
+  const Eigen::Matrix2d& J = b.forceJacobian;
+  Eigen::RowVector2d dW(0.5 * force.y, 0.5 * force.x);
+  dW += 0.5 * (g.r.x * J.row(1) + g.r.y * J.row(0));
+  const Eigen::RowVector2d dVF =
+      (Eigen::Vector2d(Vh(3 * g.i), Vh(3 * g.i + 1)) - Eigen::Vector2d(Vh(3 * g.j), Vh(3 * g.j + 1))).transpose() * J +
+      (Vh(3 * g.i + 2) * g.ai + Vh(3 * g.j + 2) * g.aj) * b.torqueJacobian;
+  const Eigen::RowVector2d dr = rateByStresslet * (dW - dVF);
+  gradient_(L.x(g.j)) += dr(0);
+  gradient_(L.y(g.j)) += dr(1);
+  gradient_(L.x(g.i)) -= dr(0);
+  gradient_(L.y(g.i)) -= dr(1);
+  gradient_(L.strain()) += -g.image * boxHeight_ * dr(0);
+  if (b.slot >= 0) {
+    const PairVector& dFds = b.forceBySpring;
+    const Real dWds = 0.5 * (g.r.x * dFds(1) + g.r.y * dFds(0));
+    PairVector vh;
+    vh << Vh.segment<3>(3 * g.i), Vh.segment<3>(3 * g.j);
+    gradient_(L.spring(b.slot)) += rateByStresslet * (dWds - vh.dot(dFds));
+  }
+}
+
+// A touching pair's part of d F / d gamma, through the image shift: dr/dgamma = -m L_y x_hat.
+void NewtonSystem::addForceByStrain(const PairGeometry& g, const ContactBlock& b) {
+  const Eigen::Vector2d dFi = -g.image * boxHeight_ * b.forceJacobian.col(0);
+  forceByStrain_.segment<2>(3 * g.i) += dFi;
+  forceByStrain_.segment<2>(3 * g.j) -= dFi;
+  forceByStrain_(3 * g.i + 2) += -g.image * boxHeight_ * g.ai * b.torqueJacobian(0);
+  forceByStrain_(3 * g.j + 2) += -g.image * boxHeight_ * g.aj * b.torqueJacobian(0);
+}
+
+// The spring row of slot `slot`, owned by listed pair k: out of contact it relaxes; in contact it
+// follows v_t or, sliding on the cone branch (finite mu), sgn(s) times the cone rate.
+NewtonSystem::SpringRow NewtonSystem::springRow(const StressControlledModel& model, const Evaluation& e,
+                                                std::size_t k, Index slot) const {
+  const StateLayout& L = model.layout();
+  const PairGeometry& g = e.pairs[k];
+  const auto& friction = model.friction();
+  const auto& contact = model.contact();
+  const bool touching = NormalContact::inContact(g);
+  SpringRow row;
+  row.i = g.i;
+  row.j = g.j;
+  row.followsVelocity = touching;
+  if (!touching) return row;
+  const SpringMode mode = model.springMode(slot);
+  const Real s = e.state[L.spring(slot)];
+  const bool cone = friction->finiteFriction() &&
+                    TangentialSpring::coneBranchActive(mode, s, e.slidingVelocity[k], e.coneRate[k]);
+  row.row = cone ? friction->coneRate(g, contact->stiffness()) : friction->slidingVelocity(g);
+  // Relative velocity of the pair w = dr/dt; v_t = t.w - ..., cone rate = c n.w, with
+  // dt/dr = -n t^T / r and dn/dr = t t^T / r.
+  const Real wx = e.rates(L.x(g.j)) - e.rates(L.x(g.i)) - g.image * boxHeight_ * e.shearRate;
+  const Real wy = e.rates(L.y(g.j)) - e.rates(L.y(g.i));
+  const Eigen::RowVector2d tT(g.t.x, g.t.y);
+  if (cone) {
+    const Real c = -friction->parameters().friction * contact->stiffness() / friction->parameters().stiffness;
+    row.geometric = c * (g.t.x * wx + g.t.y * wy) / g.distance * tT;
+  } else {
+    row.geometric = -(g.n.x * wx + g.n.y * wy) / g.distance * tT;
+  }
+  row.image = g.image;
+  // The cone branch's rate is sgn(s) times the cone rate.
+  if (cone && s < 0) {
+    row.row.onParticles = -row.row.onParticles;
+    row.row.onStrain = -row.row.onStrain;
+    row.geometric = -row.geometric;
+  }
+  return row;
 }
 
 template <class Emit>

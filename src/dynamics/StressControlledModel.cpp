@@ -138,7 +138,22 @@ const Evaluation& StressControlledModel::evaluate(const Real* y) {
   return cache_;
 }
 
+// model.md §5, in its order: the pair geometry, the rate-independent forces and the unit-rate
+// forcing, both velocity solves, gdot from the imposed stress, then the state rates.
 void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
+  readState(y, e);
+  const Real contactW = addContactForces(y, e);
+  const Real strainStressletXY = addStrainForcing(e);
+  solveVelocities(e);
+  controlStress(e, contactW, strainStressletXY);
+  computeParticleRates(y, e);
+  computeSpringRates(y, e);
+  // NaN from a degenerate pair (coincident centres) or an overflowing solve: let CVODE cut the step.
+  if (!e.rates.allFinite()) throw RecoverableError("the state rates are not finite");
+}
+
+// The positions, the strain and the listed pairs' geometry at y (the memo key too).
+void StressControlledModel::readState(const Real* y, Evaluation& e) const {
   const Index N = layout_.particles, n = layout_.size();
   e.state.assign(y, y + n);
   e.position.resize(N);
@@ -151,49 +166,59 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   e.pairs.resize(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k)
     e.pairs[k] = makePairGeometry(box_, e.position, scene_.radius, pairs[k], e.strain);
+}
 
-  // Rate-independent forces (contacts) and their stress W = sym(r_ij F_i^T) (model.md §5).
-  e.contactForce = Eigen::VectorXd::Zero(3 * N);
+// Rate-independent forces (contacts) into e.contactForce; returns their stress W_xy = sym(r_ij F_i^T)_xy
+// summed over the contacts (model.md §5).
+Real StressControlledModel::addContactForces(const Real* y, Evaluation& e) const {
+  e.contactForce = Eigen::VectorXd::Zero(3 * layout_.particles);
   Real contactW = 0;
-  if (contact_) {
-    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-      const PairGeometry& g = e.pairs[k];
-      if (!NormalContact::inContact(g)) continue;
-      Vec2 F = contact_->forceOnI(g);
-      PairVector f = PairVector::Zero();
-      f(0) = F.x;
-      f(1) = F.y;
-      f(3) = -F.x;
-      f(4) = -F.y;
-      if (friction_) {
-        const PairVector fs = friction_->force(g, springValue(y, k));
-        f += fs;
-        F += Vec2{fs(0), fs(1)};
-      }
-      e.contactForce.segment<3>(3 * g.i) += f.head<3>();
-      e.contactForce.segment<3>(3 * g.j) += f.tail<3>();
-      contactW += sym(g.r, F).xy;
+  if (!contact_) return contactW;
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    if (!NormalContact::inContact(g)) continue;
+    Vec2 F = contact_->forceOnI(g);
+    PairVector f = PairVector::Zero();
+    f(0) = F.x;
+    f(1) = F.y;
+    f(3) = -F.x;
+    f(4) = -F.y;
+    if (friction_) {
+      const PairVector fs = friction_->force(g, springValue(y, k));
+      f += fs;
+      F += Vec2{fs(0), fs(1)};
     }
+    e.contactForce.segment<3>(3 * g.i) += f.head<3>();
+    e.contactForce.segment<3>(3 * g.j) += f.tail<3>();
+    contactW += sym(g.r, F).xy;
   }
-  // Unit-rate strain forcing and the strain part of the stresslet.
-  e.strainForcing = Eigen::VectorXd::Zero(3 * N);
-  Real strainStressletXY = 0;
-  if (lubrication_) {
-    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-      const PairGeometry& g = e.pairs[k];
-      if (!lubrication_->interacts(g)) continue;
-      const PairVector f = lubrication_->strainForcing(g, coefficients_[k]);
-      e.strainForcing.segment<3>(3 * g.i) += f.head<3>();
-      e.strainForcing.segment<3>(3 * g.j) += f.tail<3>();
-      const PairStresslets S = lubrication_->strainStresslet(g, coefficients_[k]);
-      strainStressletXY += S.onI.xy + S.onJ.xy;
-    }
-  }
+  return contactW;
+}
 
+// Unit-rate strain forcing R_FE:E_hat into e.strainForcing; returns the strain part of the
+// stresslet's xy component.
+Real StressControlledModel::addStrainForcing(Evaluation& e) const {
+  e.strainForcing = Eigen::VectorXd::Zero(3 * layout_.particles);
+  Real strainStressletXY = 0;
+  if (!lubrication_) return strainStressletXY;
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    if (!lubrication_->interacts(g)) continue;
+    const PairVector f = lubrication_->strainForcing(g, coefficients_[k]);
+    e.strainForcing.segment<3>(3 * g.i) += f.head<3>();
+    e.strainForcing.segment<3>(3 * g.j) += f.tail<3>();
+    const PairStresslets S = lubrication_->strainStresslet(g, coefficients_[k]);
+    strainStressletXY += S.onI.xy + S.onJ.xy;
+  }
+  return strainStressletXY;
+}
+
+// R once factorised at this configuration: V_c = R^-1 F_c and V_h = R^-1 R_FE:E_hat.
+void StressControlledModel::solveVelocities(Evaluation& e) {
   resistance_.assembleAndFactorize(e.pairs, coefficients_);
   if (lubrication_) {
     // Both right-hand sides in one solve: each pass over the factor serves the two.
-    Eigen::Matrix<Real, Eigen::Dynamic, 2> forcing(3 * N, 2);
+    Eigen::Matrix<Real, Eigen::Dynamic, 2> forcing(3 * layout_.particles, 2);
     forcing << e.contactForce, e.strainForcing;
     resistance_.solveInPlace(forcing);
     e.velocityContact = forcing.col(0);
@@ -201,11 +226,14 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   } else {
     e.velocityContact = e.contactForce;
     resistance_.solveInPlace(e.velocityContact);
-    e.velocityUnitRate = Eigen::VectorXd::Zero(3 * N);  // no strain forcing without lubrication
+    e.velocityUnitRate = Eigen::VectorXd::Zero(3 * layout_.particles);  // no strain forcing without lubrication
   }
+}
 
-  // Stress control (model.md §5). The velocity stresslet's xy part follows from the symmetry
-  // E_hat : S_velocity(V) = -V . (R_FE : E_hat), so sigma_I and sigma_P need two dot products.
+// Stress control (model.md §5): the shear rate at which the stress is the imposed one. The velocity
+// stresslet's xy part follows from the symmetry E_hat : S_velocity(V) = -V . (R_FE : E_hat), so
+// sigma_I and sigma_P need two dot products.
+void StressControlledModel::controlStress(Evaluation& e, Real contactW, Real strainStressletXY) const {
   const Real toStress = stressletToStress(box_.area());
   e.imposedStress = imposedStress_;
   e.contactStressXY = toStress * contactW;
@@ -213,8 +241,12 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   e.unitRateStressXY = 1 + toStress * (strainStressletXY - e.velocityUnitRate.dot(e.strainForcing));
   e.shearRate = (imposedStress_ - e.rateIndependentStressXY) / e.unitRateStressXY;
   e.velocity = e.velocityContact + e.shearRate * e.velocityUnitRate;
+}
 
-  e.rates.resize(n);
+// The rates of the positions, angles and strain: the non-affine velocity plus the affine flow.
+void StressControlledModel::computeParticleRates(const Real* y, Evaluation& e) const {
+  const Index N = layout_.particles;
+  e.rates.resize(layout_.size());
   e.maxNonaffineVelocity = 0;
   for (Index i = 0; i < N; ++i) {
     const Real vx = e.velocity(3 * i), vy = e.velocity(3 * i + 1);
@@ -224,9 +256,6 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
     e.rates(layout_.angle(i)) = e.velocity(3 * i + 2) - 0.5 * e.shearRate;
   }
   e.rates(layout_.strain()) = e.shearRate;
-  computeSpringRates(y, e);
-  // NaN from a degenerate pair (coincident centres) or an overflowing solve: let CVODE cut the step.
-  if (!e.rates.allFinite()) throw RecoverableError("the state rates are not finite");
 }
 
 void StressControlledModel::computeSpringRates(const Real* y, Evaluation& e) const {

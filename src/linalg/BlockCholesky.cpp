@@ -228,28 +228,33 @@ bool denseCholesky(double* a, Index n, Index ld) {
 
 }  // namespace
 
-void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
-  factored_ = false;
-  const Graph g = blockGraph(A);
-  nb_ = g.n;
-  const int n = g.n;
+// --- The steps of analyzePattern, in order. Steps 1-6 are symbolic work on the particle graph that
+// needs none of the factor's storage; steps 7-9 lay out that storage and its index maps.
+namespace {
 
-  // 1. Fill-reducing ordering of the particle graph (3x fewer nodes, 9x fewer edges than the
-  // scalar graph); keep the cheaper of AMD and METIS when asked to choose.
-  std::vector<int> parent, count;
-  const Ordering requested = options_.ordering;
-  Ordering used = requested;
-  std::vector<int> perm0;
+// Step 1's result: an elimination order with its elimination tree and column counts.
+struct OrderedTree {
+  BlockCholesky::Ordering used = BlockCholesky::Ordering::Natural;
+  std::vector<int> perm;          // perm[k] = block column eliminated k-th
+  std::vector<int> parent, count;  // per permuted column: tree parent (-1: root), off-diagonal blocks
+};
+
+// 1. Fill-reducing ordering of the particle graph (3x fewer nodes, 9x fewer edges than the
+// scalar graph); keep the cheaper of AMD and METIS when asked to choose.
+OrderedTree chooseOrdering(const Graph& g, BlockCholesky::Ordering requested) {
+  using Ordering = BlockCholesky::Ordering;
+  OrderedTree t;
+  t.used = requested;
   if (requested == Ordering::Natural) {
-    perm0.resize(n);
-    std::iota(perm0.begin(), perm0.end(), 0);
-    blockColumnCounts(g, perm0, parent, count);
+    t.perm.resize(g.n);
+    std::iota(t.perm.begin(), t.perm.end(), 0);
+    blockColumnCounts(g, t.perm, t.parent, t.count);
   } else if (requested == Ordering::Amd) {
-    perm0 = amdOrdering(g);
-    blockColumnCounts(g, perm0, parent, count);
+    t.perm = amdOrdering(g);
+    blockColumnCounts(g, t.perm, t.parent, t.count);
   } else if (requested == Ordering::Metis || requested == Ordering::NestedDissection) {
-    perm0 = metisOrdering(g, requested == Ordering::NestedDissection);
-    blockColumnCounts(g, perm0, parent, count);
+    t.perm = metisOrdering(g, requested == Ordering::NestedDissection);
+    blockColumnCounts(g, t.perm, t.parent, t.count);
   } else {
     // Orderings are cheap next to what a poor one costs in every factorisation: try AMD, METIS
     // and CHOLMOD's nested dissection and keep the one with the fewest operations.
@@ -267,146 +272,219 @@ void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
       const double cost = orderingCost(cnt);
       if (cost < best) {
         best = cost;
-        perm0.swap(p);
-        parent.swap(par);
-        count.swap(cnt);
-        used = candidate;
+        t.perm.swap(p);
+        t.parent.swap(par);
+        t.count.swap(cnt);
+        t.used = candidate;
       }
     }
   }
+  return t;
+}
 
-  // 2. Postorder the elimination tree, so that chains of columns with nested structures are
-  // consecutive. post[k] = permuted column placed k-th.
-  const std::vector<int> post = postorder(parent);
+// Step 2's result: the elimination tree renumbered in postorder.
+struct PostorderedTree {
+  std::vector<int> post;           // post[k] = permuted column placed k-th
+  std::vector<int> parent, count;  // in postordered numbering
+};
+
+// 2. Postorder the elimination tree, so that chains of columns with nested structures are
+// consecutive.
+PostorderedTree postorderTree(const OrderedTree& t) {
+  const int n = static_cast<int>(t.parent.size());
+  PostorderedTree p;
+  p.post = postorder(t.parent);
   std::vector<int> postInv(n);
-  for (int k = 0; k < n; ++k) postInv[post[k]] = k;
-  std::vector<int> par1(n), cnt1(n);  // in postordered numbering
+  for (int k = 0; k < n; ++k) postInv[p.post[k]] = k;
+  p.parent.resize(n);
+  p.count.resize(n);
   for (int k = 0; k < n; ++k) {
-    const int j = post[k];
-    par1[k] = parent[j] == -1 ? -1 : postInv[parent[j]];
-    cnt1[k] = count[j];
+    const int j = p.post[k];
+    p.parent[k] = t.parent[j] == -1 ? -1 : postInv[t.parent[j]];
+    p.count[k] = t.count[j];
   }
+  return p;
+}
 
-  // 3. Fundamental supernodes: k joins k-1's supernode when k is k-1's parent and struct(k-1) =
-  // {k} + struct(k) (then column k-1 and k share their rows below k).
-  std::vector<int> fundFirst;  // first column of each fundamental supernode
-  std::vector<int> colFund(n);
+// Step 3's result.
+struct FundamentalSupernodes {
+  int count = 0;
+  std::vector<int> first;     // first column of each, then the column count (count + 1 entries)
+  std::vector<int> ofColumn;  // the fundamental supernode of each postordered column
+};
+
+// 3. Fundamental supernodes: k joins k-1's supernode when k is k-1's parent and struct(k-1) =
+// {k} + struct(k) (then column k-1 and k share their rows below k).
+FundamentalSupernodes fundamentalSupernodes(const PostorderedTree& t) {
+  const int n = static_cast<int>(t.parent.size());
+  FundamentalSupernodes f;
+  f.ofColumn.resize(n);
   for (int k = 0; k < n; ++k) {
-    if (k == 0 || !(par1[k - 1] == k && cnt1[k - 1] == cnt1[k] + 1)) fundFirst.push_back(k);
-    colFund[k] = static_cast<int>(fundFirst.size()) - 1;
+    if (k == 0 || !(t.parent[k - 1] == k && t.count[k - 1] == t.count[k] + 1)) f.first.push_back(k);
+    f.ofColumn[k] = static_cast<int>(f.first.size()) - 1;
   }
-  const int nf = static_cast<int>(fundFirst.size());
-  fundFirst.push_back(n);
+  f.count = static_cast<int>(f.first.size());
+  f.first.push_back(n);
+  return f;
+}
 
-  // 4. Relaxed amalgamation (Ashcraft & Grimes, "The influence of relaxed supernode partitions on
-  // the multifrontal method", ACM TOMS 15 (1989)): merge a child supernode into its parent when the
-  // explicit zeros this adds stay small; fewer, wider supernodes mean bigger dense kernels and
-  // fewer scatters. Sizes here are in blocks. A child's rows beyond the parent's columns are a
-  // subset of the parent's rows, so the merged supernode has the parent's rows.
-  std::vector<int> fundParent(nf, -1), cols(nf), offRows(nf), rep(nf);
+// Step 4's result, per fundamental supernode.
+struct Amalgamation {
+  std::vector<int> parent;          // in the tree of fundamental supernodes (-1: root)
+  std::vector<int> representative;  // the fundamental supernode it was merged into (itself if none)
+};
+
+// 4. Relaxed amalgamation (Ashcraft & Grimes, "The influence of relaxed supernode partitions on
+// the multifrontal method", ACM TOMS 15 (1989)): merge a child supernode into its parent when the
+// explicit zeros this adds stay small; fewer, wider supernodes mean bigger dense kernels and
+// fewer scatters. Sizes here are in blocks. A child's rows beyond the parent's columns are a
+// subset of the parent's rows, so the merged supernode has the parent's rows.
+Amalgamation amalgamate(const PostorderedTree& t, const FundamentalSupernodes& f,
+                        const BlockCholesky::Options& options) {
+  const int nf = f.count;
+  Amalgamation a;
+  a.parent.assign(nf, -1);
+  a.representative.resize(nf);
+  std::vector<int> cols(nf), offRows(nf);
   std::vector<double> nonzeros(nf);
-  for (int f = 0; f < nf; ++f) {
-    const int last = fundFirst[f + 1] - 1;
-    cols[f] = fundFirst[f + 1] - fundFirst[f];
-    offRows[f] = cnt1[last];
-    fundParent[f] = par1[last] == -1 ? -1 : colFund[par1[last]];
-    nonzeros[f] = 0.5 * cols[f] * (cols[f] + 1.0) + double(cols[f]) * offRows[f];
-    rep[f] = f;
+  for (int s = 0; s < nf; ++s) {
+    const int last = f.first[s + 1] - 1;
+    cols[s] = f.first[s + 1] - f.first[s];
+    offRows[s] = t.count[last];
+    a.parent[s] = t.parent[last] == -1 ? -1 : f.ofColumn[t.parent[last]];
+    nonzeros[s] = 0.5 * cols[s] * (cols[s] + 1.0) + double(cols[s]) * offRows[s];
+    a.representative[s] = s;
   }
-  {
-    std::vector<int> head(nf, -1), next(nf, -1);
-    for (int f = nf - 1; f >= 0; --f)
-      if (fundParent[f] != -1) {
-        next[f] = head[fundParent[f]];
-        head[fundParent[f]] = f;
-      }
-    // Postorder: all children of p are final (merged or not) before p is looked at.
-    for (int p = 0; p < nf; ++p)
-      for (int c = head[p]; c != -1; c = next[c]) {
-        const double width = cols[p] + cols[c];
-        const double dense = 0.5 * width * (width + 1) + width * offRows[p];
-        const double zeros = (dense - nonzeros[p] - nonzeros[c]) / dense;
-        const bool merge = width <= options_.relaxAlways ||
-                           (width <= options_.relaxSmall && zeros < 0.8) ||
-                           (width <= options_.relaxMedium && zeros < 0.1) || zeros < 0.05;
-        if (!merge) continue;
-        rep[c] = p;
-        cols[p] += cols[c];
-        nonzeros[p] += nonzeros[c];
-      }
-  }
+  std::vector<int> head(nf, -1), next(nf, -1);
+  for (int s = nf - 1; s >= 0; --s)
+    if (a.parent[s] != -1) {
+      next[s] = head[a.parent[s]];
+      head[a.parent[s]] = s;
+    }
+  // Postorder: all children of p are final (merged or not) before p is looked at.
+  for (int p = 0; p < nf; ++p)
+    for (int c = head[p]; c != -1; c = next[c]) {
+      const double width = cols[p] + cols[c];
+      const double dense = 0.5 * width * (width + 1) + width * offRows[p];
+      const double zeros = (dense - nonzeros[p] - nonzeros[c]) / dense;
+      const bool merge = width <= options.relaxAlways || (width <= options.relaxSmall && zeros < 0.8) ||
+                         (width <= options.relaxMedium && zeros < 0.1) || zeros < 0.05;
+      if (!merge) continue;
+      a.representative[c] = p;
+      cols[p] += cols[c];
+      nonzeros[p] += nonzeros[c];
+    }
   // Representatives: follow merges upward (a child merged into a parent that itself was merged).
-  for (int f = nf - 1; f >= 0; --f)
-    if (rep[f] != f) rep[f] = rep[rep[f]];
+  for (int s = nf - 1; s >= 0; --s)
+    if (a.representative[s] != s) a.representative[s] = a.representative[a.representative[s]];
+  return a;
+}
 
-  // 5. New supernodes (one per representative), their tree, a postorder of it, and the final
-  // column order: supernode by supernode, each supernode's columns in postordered order (which
-  // is topological, so valid within a dense supernode).
+// Step 5's result: the final supernodes and the column order they give.
+struct SupernodePartition {
+  std::vector<int> perm;      // perm[k] = original block column eliminated k-th
+  std::vector<int> first;     // first column of each supernode, then the column count
+  std::vector<int> pinv;      // inverse of perm
+  std::vector<int> ofColumn;  // the supernode of each permuted column
+};
+
+// 5. New supernodes (one per representative), their tree, a postorder of it, and the final
+// column order: supernode by supernode, each supernode's columns in postordered order (which
+// is topological, so valid within a dense supernode).
+SupernodePartition partitionSupernodes(const OrderedTree& ordered, const PostorderedTree& tree,
+                                       const FundamentalSupernodes& f, const Amalgamation& a) {
+  const int n = static_cast<int>(ordered.perm.size()), nf = f.count;
   std::vector<int> superOf(nf, -1), superRep;
-  for (int f = 0; f < nf; ++f)
-    if (rep[f] == f) {
-      superOf[f] = static_cast<int>(superRep.size());
-      superRep.push_back(f);
+  for (int s = 0; s < nf; ++s)
+    if (a.representative[s] == s) {
+      superOf[s] = static_cast<int>(superRep.size());
+      superRep.push_back(s);
     }
   const int ns = static_cast<int>(superRep.size());
   std::vector<int> superParent(ns, -1);
   for (int s = 0; s < ns; ++s) {
-    const int fp = fundParent[superRep[s]];
-    superParent[s] = fp == -1 ? -1 : superOf[rep[fp]];
+    const int fp = a.parent[superRep[s]];
+    superParent[s] = fp == -1 ? -1 : superOf[a.representative[fp]];
   }
   const std::vector<int> superPost = postorder(superParent);
   std::vector<std::vector<int>> members(ns);
-  for (int f = 0; f < nf; ++f) members[superOf[rep[f]]].push_back(f);
-  perm_.clear();
-  perm_.reserve(n);
-  first_.assign(1, 0);
+  for (int s = 0; s < nf; ++s) members[superOf[a.representative[s]]].push_back(s);
+  SupernodePartition p;
+  p.perm.reserve(n);
+  p.first.assign(1, 0);
   for (int s : superPost) {
-    for (int f : members[s])  // increasing f = increasing postordered column
-      for (int k = fundFirst[f]; k < fundFirst[f + 1]; ++k) perm_.push_back(perm0[post[k]]);
-    first_.push_back(static_cast<int>(perm_.size()));
+    for (int m : members[s])  // increasing m = increasing postordered column
+      for (int k = f.first[m]; k < f.first[m + 1]; ++k) p.perm.push_back(ordered.perm[tree.post[k]]);
+    p.first.push_back(static_cast<int>(p.perm.size()));
   }
-  std::vector<int> pinv(n), colSuper(n);
-  for (int k = 0; k < n; ++k) pinv[perm_[k]] = k;
+  p.pinv.resize(n);
+  p.ofColumn.resize(n);
+  for (int k = 0; k < n; ++k) p.pinv[p.perm[k]] = k;
   for (int s = 0; s < ns; ++s)
-    for (int k = first_[s]; k < first_[s + 1]; ++k) colSuper[k] = s;
+    for (int k = p.first[s]; k < p.first[s + 1]; ++k) p.ofColumn[k] = s;
+  return p;
+}
 
-  // 6. Supernodal symbolic factorisation on the final partition: rows(s) = (A's rows of s's
-  // columns united with the children's rows) beyond s's last column.
-  rowPtr_.assign(1, 0);
-  rows_.clear();
-  {
-    std::vector<int> mark(n, -1), head(ns, -1), next(ns, -1), buffer;
-    for (int s = 0; s < ns; ++s) {
-      const int last = first_[s + 1] - 1;
-      buffer.clear();
-      for (int k = first_[s]; k <= last; ++k)
-        for (int p = g.ptr[perm_[k]]; p < g.ptr[perm_[k] + 1]; ++p) {
-          const int i = pinv[g.adj[p]];
-          if (i > last && mark[i] != s) {
-            mark[i] = s;
-            buffer.push_back(i);
-          }
+// 6. Supernodal symbolic factorisation on the final partition: rows(s) = (A's rows of s's
+// columns united with the children's rows) beyond s's last column. Fills rowPtr and rows.
+void supernodalRows(const Graph& g, const SupernodePartition& p, std::vector<Index>& rowPtr,
+                    std::vector<int>& rows) {
+  const int n = g.n, ns = static_cast<int>(p.first.size()) - 1;
+  rowPtr.assign(1, 0);
+  rows.clear();
+  std::vector<int> mark(n, -1), head(ns, -1), next(ns, -1), buffer;
+  for (int s = 0; s < ns; ++s) {
+    const int last = p.first[s + 1] - 1;
+    buffer.clear();
+    for (int k = p.first[s]; k <= last; ++k)
+      for (int q = g.ptr[p.perm[k]]; q < g.ptr[p.perm[k] + 1]; ++q) {
+        const int i = p.pinv[g.adj[q]];
+        if (i > last && mark[i] != s) {
+          mark[i] = s;
+          buffer.push_back(i);
         }
-      for (int c = head[s]; c != -1; c = next[c])
-        for (Index q = rowPtr_[c]; q < rowPtr_[c + 1]; ++q) {
-          const int i = rows_[q];
-          if (i > last && mark[i] != s) {
-            mark[i] = s;
-            buffer.push_back(i);
-          }
-        }
-      std::sort(buffer.begin(), buffer.end());
-      rows_.insert(rows_.end(), buffer.begin(), buffer.end());
-      rowPtr_.push_back(static_cast<Index>(rows_.size()));
-      if (!buffer.empty()) {
-        const int p = colSuper[buffer.front()];
-        next[s] = head[p];
-        head[p] = s;
       }
+    for (int c = head[s]; c != -1; c = next[c])
+      for (Index q = rowPtr[c]; q < rowPtr[c + 1]; ++q) {
+        const int i = rows[q];
+        if (i > last && mark[i] != s) {
+          mark[i] = s;
+          buffer.push_back(i);
+        }
+      }
+    std::sort(buffer.begin(), buffer.end());
+    rows.insert(rows.end(), buffer.begin(), buffer.end());
+    rowPtr.push_back(static_cast<Index>(rows.size()));
+    if (!buffer.empty()) {
+      const int parent = p.ofColumn[buffer.front()];
+      next[s] = head[parent];
+      head[parent] = s;
     }
   }
+}
 
-  // 7. Panels and flop count.
+}  // namespace
+
+void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
+  factored_ = false;
+  const Graph g = blockGraph(A);
+  nb_ = g.n;
+  const OrderedTree ordered = chooseOrdering(g, options_.ordering);
+  const PostorderedTree tree = postorderTree(ordered);
+  const FundamentalSupernodes fundamental = fundamentalSupernodes(tree);
+  SupernodePartition partition =
+      partitionSupernodes(ordered, tree, fundamental, amalgamate(tree, fundamental, options_));
+  supernodalRows(g, partition, rowPtr_, rows_);
+  perm_ = std::move(partition.perm);
+  first_ = std::move(partition.first);
+  layOutPanels(ordered.used);
+  mapLoads(A, partition.pinv, partition.ofColumn);
+  mapUpdateScatter(partition.ofColumn);
+}
+
+// 7. Panels, the update workspace and the statistics (flop count).
+void BlockCholesky::layOutPanels(Ordering used) {
+  const int ns = static_cast<int>(first_.size()) - 1;
   panel_.assign(ns + 1, 0);
   stats_ = Statistics{};
   maxUpdate_ = 0;
@@ -423,38 +501,41 @@ void BlockCholesky::analyzePattern(const Eigen::SparseMatrix<double>& A) {
   Lx_.resize(static_cast<std::size_t>(panel_[ns]));
   work_.resize(static_cast<std::size_t>(maxUpdate_ * maxUpdate_));
   stats_.ordering = used;
-  stats_.blockColumns = n;
+  stats_.blockColumns = nb_;
   stats_.supernodes = ns;
   stats_.factorEntries = panel_[ns];
+}
 
-  // Position of permuted block row i in supernode s's panel (block units), -1 if absent.
-  auto blockRowIn = [&](int s, int i) -> Index {
-    if (i >= first_[s] && i < first_[s + 1]) return i - first_[s];
-    const int* b = rows_.data() + rowPtr_[s];
-    const int* e = rows_.data() + rowPtr_[s + 1];
-    const int* hit = std::lower_bound(b, e, i);
-    return (hit != e && *hit == i) ? (first_[s + 1] - first_[s]) + (hit - b) : -1;
-  };
+Index BlockCholesky::blockRowIn(int s, int i) const {
+  if (i >= first_[s] && i < first_[s + 1]) return i - first_[s];
+  const int* b = rows_.data() + rowPtr_[s];
+  const int* e = rows_.data() + rowPtr_[s + 1];
+  const int* hit = std::lower_bound(b, e, i);
+  return (hit != e && *hit == i) ? (first_[s + 1] - first_[s]) + (hit - b) : -1;
+}
 
-  // 8. Where each lower-triangle value of A goes in the panels.
+// 8. Where each lower-triangle value of A goes in the panels.
+void BlockCholesky::mapLoads(const Eigen::SparseMatrix<double>& A, const std::vector<int>& pinv,
+                             const std::vector<int>& colSuper) {
   load_.clear();
-  {
-    const int* outer = A.outerIndexPtr();
-    const int* inner = A.innerIndexPtr();
-    for (int col = 0; col < 3 * n; ++col) {
-      const int pj = pinv[col / 3], c = col % 3;
-      const int s = colSuper[pj];
-      const Index m = 3 * (first_[s + 1] - first_[s] + rowPtr_[s + 1] - rowPtr_[s]);
-      for (int p = outer[col]; p < outer[col + 1]; ++p) {
-        const int pi = pinv[inner[p] / 3], a = inner[p] % 3;
-        if (pi < pj) continue;  // upper triangle of the permuted matrix: the transpose is read
-        const Index blockRow = blockRowIn(s, pi);
-        load_.emplace_back(p, panel_[s] + (3 * (pj - first_[s]) + c) * m + 3 * blockRow + a);
-      }
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  for (int col = 0; col < 3 * nb_; ++col) {
+    const int pj = pinv[col / 3], c = col % 3;
+    const int s = colSuper[pj];
+    const Index m = 3 * (first_[s + 1] - first_[s] + rowPtr_[s + 1] - rowPtr_[s]);
+    for (int p = outer[col]; p < outer[col + 1]; ++p) {
+      const int pi = pinv[inner[p] / 3], a = inner[p] % 3;
+      if (pi < pj) continue;  // upper triangle of the permuted matrix: the transpose is read
+      const Index blockRow = blockRowIn(s, pi);
+      load_.emplace_back(p, panel_[s] + (3 * (pj - first_[s]) + c) * m + 3 * blockRow + a);
     }
   }
+}
 
-  // 9. Scatter maps of the updates: C's block rows are grouped by the supernode they belong to.
+// 9. Scatter maps of the updates: C's block rows are grouped by the supernode they belong to.
+void BlockCholesky::mapUpdateScatter(const std::vector<int>& colSuper) {
+  const int ns = static_cast<int>(first_.size()) - 1;
   targetPtr_.assign(1, 0);
   targets_.clear();
   rel_.clear();

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "shearjam/dynamics/Evaluation.hpp"
+#include "shearjam/dynamics/StateLayout.hpp"
 #include "shearjam/linalg/CscMatrix.hpp"
 #include "shearjam/linalg/KluSolver.hpp"
 #include "shearjam/physics/TangentialSpring.hpp"
@@ -61,6 +62,15 @@ class NewtonSystem {
     Eigen::RowVector2d geometric = Eigen::RowVector2d::Zero();
     int image = 0;
   };
+  // The steps of linearise.
+  void freezeHydrodynamics(const StressControlledModel& model, const Evaluation& e, long patternVersion);
+  ContactBlock contactBlock(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g,
+                            Index slot, Vec2& force) const;
+  void addRateGradient(const StateLayout& L, const Evaluation& e, const PairGeometry& g, const ContactBlock& b,
+                       Vec2 force, Real rateByStresslet);
+  void addForceByStrain(const PairGeometry& g, const ContactBlock& b);
+  SpringRow springRow(const StressControlledModel& model, const Evaluation& e, std::size_t k, Index slot) const;
+
   template <class Emit>
   void emitEntries(Real gamma, Emit&& emit) const;
   void buildPattern();

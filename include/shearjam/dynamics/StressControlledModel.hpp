@@ -106,6 +106,13 @@ class StressControlledModel final : public integrate::OdeSystem {
   void invalidate() { cache_.state.clear(); }
   void rebuildPairList(const std::vector<Vec2>& positions, Real strain);
   void computeEvaluation(const Real* y, Evaluation& e);
+  // The steps of computeEvaluation, in order.
+  void readState(const Real* y, Evaluation& e) const;
+  Real addContactForces(const Real* y, Evaluation& e) const;
+  Real addStrainForcing(Evaluation& e) const;
+  void solveVelocities(Evaluation& e);
+  void controlStress(Evaluation& e, Real contactW, Real strainStressletXY) const;
+  void computeParticleRates(const Real* y, Evaluation& e) const;
   void computeSpringRates(const Real* y, Evaluation& e) const;
 
   Scene scene_;

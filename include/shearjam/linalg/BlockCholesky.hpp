@@ -74,6 +74,13 @@ class BlockCholesky {
  private:
   template <int Cols>
   void solveColumns(double* x, Index ld) const;
+  // The last steps of analyzePattern (the symbolic ones are free functions in the .cpp): the
+  // panels and statistics, where A's values load into them, and the update scatter maps.
+  void layOutPanels(Ordering used);
+  void mapLoads(const Eigen::SparseMatrix<double>& A, const std::vector<int>& pinv, const std::vector<int>& colSuper);
+  void mapUpdateScatter(const std::vector<int>& colSuper);
+  // Position of permuted block row i in supernode s's panel (block units), -1 if absent.
+  Index blockRowIn(int s, int i) const;
 
   Options options_;
   Statistics stats_;
