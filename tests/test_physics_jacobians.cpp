@@ -477,8 +477,10 @@ class FrozenHydrodynamicsRates {
 // of b, sticking and sliding springs included.
 //
 // Before, the lubricated variants compared against the differences of the full rhs, whose dR/dy
-// part the Newton matrix leaves out by design: the measured |x - d| / |d| of 6e-3 (g = 1e-3) and
-// 6e-2 (g = 1e-2) grew like g and were that neglected term, not an error; they were only printed.
+// part the Newton matrix leaves out by design: |x - d| / |d| of 1.5e-3 (g = 1e-3) and 1.4e-2
+// (g = 1e-2) on this configuration (6e-3 and 6e-2 on an earlier version) grew like g and were that
+// neglected term, not an error in the matrix; they were only printed. Against the frozen rates
+// they are 2e-12 and 2e-11.
 TEST_P(ModelJacobians, NewtonSolveInvertsFiniteDifferenceNewtonMatrix) {
   const Variant v = GetParam();
   for (Real gamma : {1e-3, 1e-2}) {
