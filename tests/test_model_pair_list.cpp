@@ -96,7 +96,9 @@ TEST(PairListRebuild, KeepsTheSpringsOfPersistingPairsAndTheRates) {
   }
   EXPECT_GT(persisting, 0);
   for (Index s = 0; s < model.layout().springCapacity; ++s)
-    if (model.springSlots().owner(s).i < 0) EXPECT_EQ(model.springMode(s), SpringMode::Stick) << "free slot " << s;
+    if (model.springSlots().owner(s).i < 0) {
+      EXPECT_EQ(model.springMode(s), SpringMode::Stick) << "free slot " << s;
+    }
 
   // The same physical state gives the same rates: only the summation order over pairs changed.
   const Eigen::VectorXd ratesAfter = rates(model, y);
