@@ -5,7 +5,11 @@
 // force balance (model.md §3) that every evaluation solves.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "../UserCaseRun.hpp"
 
@@ -15,12 +19,17 @@ namespace {
 // The largest overlap over every sample of the run.
 class OverlapWatch : public ProtocolObserver {
  public:
-  void onSample(const Sample& s) override { largest = std::max(largest, s.maxOverlap); }
+  void onSample(const Sample& s) override {
+    if (first < 0) first = s.maxOverlap;
+    largest = std::max(largest, s.maxOverlap);
+  }
+  Real first = -1;  // the initial state's
   Real largest = 0;
 };
 
 struct Outcome {
   ProtocolResult result;
+  Real initialOverlap = 0;
   Real largestOverlap = 0;
   Real residual = 0;
 };
@@ -30,6 +39,7 @@ Outcome runHardCase(const std::vector<std::string>& overrides) {
   OverlapWatch watch;
   Outcome out;
   out.result = user.run({&watch});
+  out.initialOverlap = watch.first;
   out.largestOverlap = watch.largest;
   const Evaluation& e = user.model->evaluate(out.result.finalState.data());
   const Eigen::VectorXd forcing = e.contactForce + e.shearRate * e.strainForcing;
@@ -50,9 +60,35 @@ TEST(Stability, NearIsotropicJammingMuInfinity) {
   const Outcome o = runHardCase({"system.area_fraction=0.86"});
   ASSERT_EQ(o.result.stages.size(), 3u);
   for (const StageResult& s : o.result.stages) EXPECT_TRUE(s.jammed());
-  // Above isotropic jamming the initial state is the relaxed minimum-overlap packing, compressed
-  // by 0.05 a already (measured 0.0528 a over the run, the generator's own overlap).
+  // Above isotropic jamming the initial state is the relaxed minimum-overlap packing, already
+  // compressed (measured: 0.028 a at the start, 0.053 a during the run). Overlaps of 5 % of a from
+  // the start: the crystal below.
+  EXPECT_GT(o.initialOverlap, 0.02);
   expectBounded(o, 0.08);
+}
+
+// A triangular crystal of equal discs in which every disc overlaps its six neighbours by 5 % of a:
+// every particle touching, every contact loaded from the start, a stiff elastic solid. It must hold
+// each stress without an integrator failure and jam in every stage.
+TEST(Stability, CrystalWithEveryParticleTouchingAtFivePercentOverlap) {
+  const int columns = 8, rows = 8;  // rows even: the lattice is periodic in y
+  const Real spacing = 2 * (1 - 0.025), rowHeight = spacing * std::sqrt(3.0) / 2;
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "crystal.conf";
+  {
+    std::ofstream out(file);
+    out.precision(17);
+    out << "# shearjam configuration v1\nbox " << columns * spacing << " " << rows * rowHeight
+        << "\nstrain 0\nparticles " << columns * rows << "\n# id radius x y angle\n";
+    for (int j = 0; j < rows; ++j)
+      for (int i = 0; i < columns; ++i)
+        out << j * columns + i << " 1 " << (i + 0.5 * (j % 2) + 0.25) * spacing << " " << (j + 0.5) * rowHeight
+            << " 0\n";
+  }
+  const Outcome o = runHardCase({"system.configuration=" + file.string(), "protocol.max_strain=0.5"});
+  ASSERT_EQ(o.result.stages.size(), 3u);
+  for (const StageResult& s : o.result.stages) EXPECT_TRUE(s.jammed());
+  EXPECT_NEAR(o.initialOverlap, 0.05, 1e-9);  // 2 a - spacing
+  expectBounded(o, 0.06);
 }
 
 TEST(Stability, HundredTimesStifferContacts) {
