@@ -32,6 +32,7 @@ struct Outcome {
   Real initialOverlap = 0;
   Real largestOverlap = 0;
   Real residual = 0;
+  long slipSwitches = 0;
 };
 
 Outcome runHardCase(const std::vector<std::string>& overrides) {
@@ -39,14 +40,15 @@ Outcome runHardCase(const std::vector<std::string>& overrides) {
   OverlapWatch watch;
   Outcome out;
   out.result = user.run({&watch});
+  out.slipSwitches = user.model->slipSwitches();
   out.initialOverlap = watch.first;
   out.largestOverlap = watch.largest;
   const Evaluation& e = user.model->evaluate(out.result.finalState.data());
   const Eigen::VectorXd forcing = e.contactForce + e.shearRate * e.strainForcing;
   const Eigen::VectorXd balance = user.model->resistance().matrix() * e.velocity - forcing;
   out.residual = balance.norm() / std::max(forcing.norm(), 1e-300);
-  std::printf("largest overlap %.4g a, force-balance residual %.3g, %ld steps\n", out.largestOverlap,
-              out.residual, out.result.counters.steps);
+  std::printf("largest overlap %.4g a, force-balance residual %.3g, %ld steps, %ld slip switches\n",
+              out.largestOverlap, out.residual, out.result.counters.steps, out.slipSwitches);
   return out;
 }
 
@@ -92,17 +94,31 @@ TEST(Stability, CrystalWithEveryParticleTouchingAtFivePercentOverlap) {
 }
 
 TEST(Stability, HundredTimesStifferContacts) {
-  // From the contact-free start the stiff contacts form under shear; a short stage keeps it quick.
-  const Outcome o = runHardCase({"system.area_fraction=0.82", "contact.normal_stiffness=15000", "protocol.stage=1",
-                                 "protocol.max_strain=0.01"});
-  expectBounded(o, 2e-3);
+  // Above isotropic jamming the contacts are loaded from the start (0.027 a overlaps), so the stiff
+  // springs act from the first step; a contact-free start under shear barely forms contacts in a
+  // short stage. Three stages: reversal included.
+  const Outcome o = runHardCase({"system.area_fraction=0.86", "contact.normal_stiffness=15000",
+                                 "protocol.max_strain=0.5"});
+  ASSERT_EQ(o.result.stages.size(), 3u);
+  for (const StageResult& s : o.result.stages) {
+    EXPECT_TRUE(s.jammed());
+    EXPECT_GT(s.Z, 4);  // a loaded network held it (measured 4.22)
+  }
+  expectBounded(o, 0.03);
 }
 
 TEST(Stability, ThousandTimesStifferContacts) {
-  // From the contact-free start the stiff contacts form under shear; a short stage keeps it quick.
-  const Outcome o = runHardCase({"system.area_fraction=0.82", "contact.normal_stiffness=150000", "protocol.stage=1",
-                                 "protocol.max_strain=0.01"});
-  expectBounded(o, 2e-3);
+  // Above isotropic jamming the contacts are loaded from the start (0.027 a overlaps), so the stiff
+  // springs act from the first step; a contact-free start under shear barely forms contacts in a
+  // short stage. Three stages: reversal included.
+  const Outcome o = runHardCase({"system.area_fraction=0.86", "contact.normal_stiffness=150000",
+                                 "protocol.max_strain=0.5"});
+  ASSERT_EQ(o.result.stages.size(), 3u);
+  for (const StageResult& s : o.result.stages) {
+    EXPECT_TRUE(s.jammed());
+    EXPECT_GT(s.Z, 4);  // a loaded network held it (measured 4.22)
+  }
+  expectBounded(o, 0.03);
 }
 
 TEST(Stability, SmallLubricationRegularisation) {
@@ -122,6 +138,16 @@ TEST(Stability, ReversalFromAJammedState) {
 TEST(Stability, ManyStickSlipSwitchesMuPointOne) {
   const Outcome o = runHardCase({"system.area_fraction=0.82", "effects.friction=0.1", "protocol.stage=1",
                                  "protocol.max_strain=0.05"});
+  EXPECT_GT(o.slipSwitches, 0);
+  expectBounded(o, 0.03);
+}
+
+TEST(Stability, ManyStickSlipSwitchesMuHalf) {
+  // From the compressed packing: loaded contacts from the start, sliding under each stress change.
+  const Outcome o = runHardCase({"system.area_fraction=0.86", "effects.friction=0.5", "protocol.max_strain=0.5"});
+  ASSERT_EQ(o.result.stages.size(), 3u);
+  EXPECT_GT(o.slipSwitches, 0);
+  EXPECT_GT(o.result.counters.restarts, 2);  // more than the stress changes: the switches restarted it
   expectBounded(o, 0.03);
 }
 
@@ -141,9 +167,11 @@ TEST(Stability, TwoAndThreeParticles) {
 }
 
 TEST(Stability, TightTolerance) {
-  const Outcome o = runHardCase({"system.area_fraction=0.80", "integrator.rtol=1e-10", "protocol.stage=1",
-                                 "protocol.max_strain=0.002"});
-  EXPECT_EQ(o.result.stages[0].end, StageEnd::StrainLimit);
+  // rtol 1e-10 on loaded contacts (the compressed packing at phi = 0.86): the flowing start at 0.80
+  // had none within a short stage.
+  const Outcome o = runHardCase({"system.area_fraction=0.86", "integrator.rtol=1e-10", "protocol.stage=1"});
+  EXPECT_TRUE(o.result.stages[0].jammed());
+  EXPECT_GT(o.largestOverlap, 0.02);
   expectBounded(o, 0.03);
 }
 
