@@ -357,6 +357,54 @@ TEST(CvodeIntegratorTest, PersistentRecoverableErrorEventuallyFails) {
   }
 }
 
+// CVODE treats any failure of a root function as fatal. A recoverable one (the model could not be
+// evaluated at the step's end, for instance) goes back to the last returned state and retries with
+// a quarter of the step, as a failed right-hand side does.
+TEST(CvodeIntegratorTest, RecoverableRootFailureRetriesWithASmallerStep) {
+  ScalarSystem decay;
+  decay.lambda = -1;
+  CvodeIntegrator* running = nullptr;
+  long failures = 0;
+  // Fails at every state more than 0.05 past the last returned one: only smaller steps get through.
+  decay.rootFunctions = {[&](Real t, Real) -> Real {
+    if (t - running->time() > 0.05) {
+      ++failures;
+      throw shearjam::RecoverableError("overlap too large at the step's end");
+    }
+    return 1;
+  }};
+  CvodeIntegrator integrator(decay, withRtol(1e-6));
+  running = &integrator;
+  const Real y0 = 1;
+  integrator.initialize(0, &y0);
+  runTo(integrator, 2.0);
+  EXPECT_GT(failures, 0);
+  EXPECT_NEAR(integrator.state()[0], std::exp(-2.0), 1e-5);
+  EXPECT_EQ(integrator.counters().restarts, failures);  // one restart per retry
+}
+
+TEST(CvodeIntegratorTest, PersistentRecoverableRootFailureEndsTheRunPromptly) {
+  ScalarSystem decay;
+  decay.lambda = -1;
+  long calls = 0;
+  decay.rootFunctions = {[&](Real t, Real) -> Real {
+    ++calls;
+    if (t > 0.5) throw shearjam::RecoverableError("always too large");
+    return 1;
+  }};
+  CvodeIntegrator integrator(decay, withRtol(1e-6));
+  const Real y0 = 1;
+  integrator.initialize(0, &y0);
+  try {
+    runTo(integrator, 1.0);
+    FAIL() << "no exception";
+  } catch (const shearjam::NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("always too large"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("CV_RTFUNC_FAIL"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(calls, 200);  // a few retries, not a creep towards t = 0.5
+}
+
 TEST(CvodeIntegratorTest, AfterStepMaxStepIsHonoured) {
   ScalarSystem decay;
   decay.lambda = -1;

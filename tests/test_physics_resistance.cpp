@@ -17,6 +17,7 @@
 
 #include "TestScenes.hpp"
 #include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/physics/Lubrication.hpp"
 
 namespace shearjam {
 namespace {
@@ -114,6 +115,44 @@ TEST(DragOnly, WithoutLubricationRIsExactlyTheDragDiagonal) {
       const Real expected = r != c ? 0.0 : (r % 3 == 2 ? 4.0 / 3.0 * a * a * a : a);
       ASSERT_EQ(R(r, c), expected) << "R(" << r << "," << c << ")";
     }
+}
+
+// Why R stays positive definite at any finite trial state, however deep the overlaps: the gap
+// functions are clamped at contact (xi -> max(xi, 0)) and shifted to vanish at the cutoff, so they
+// are non-negative, and each pair's lubrication block is then positive semi-definite for every pair
+// of radii, with exactly the rigid motions of the pair (common translation along n and t, and the
+// rolling-free rotation that leaves the surfaces at rest) as null modes. R = drag (positive) + these
+// blocks. A Cholesky failure of R therefore means non-finite entries (coincident centres, whose
+// normal is undefined, or a non-finite trial state), which the model reports as recoverable.
+TEST(PairLubrication, BlockIsPositiveSemiDefiniteAtEveryGapForEveryPairOfRadii) {
+  const LubricationParameters parameters{1e-3, 0.5};
+  const Lubrication lubrication(parameters);
+  for (const auto& [ai, aj] : std::vector<std::pair<Real, Real>>{{1, 1}, {1, 1.4}, {1.4, 1}, {1.4, 1.4}}) {
+    const ResistanceCoefficients c = ResistanceCoefficients::forRadii(ai, aj);
+    for (const Real gap : {-1.9, -0.5, -1e-3, 0.0, 1e-6, 1e-3, 0.05, 0.5}) {
+      SCOPED_TRACE(::testing::Message() << "ai=" << ai << " aj=" << aj << " gap=" << gap);
+      PairGeometry g;
+      const Real angle = 0.7;
+      g.n = {std::cos(angle), std::sin(angle)};
+      g.t = {-g.n.y, g.n.x};
+      g.ai = ai;
+      g.aj = aj;
+      g.distance = ai + aj + gap;
+      g.r = {g.n.x * g.distance, g.n.y * g.distance};
+      g.gap = gap;
+      g.reducedGap = 2 * gap / (ai + aj);
+      const Eigen::Matrix<Real, 6, 6> m = lubrication.resistance(g, c);
+      ASSERT_TRUE(m.allFinite());
+      EXPECT_LE((m - m.transpose()).norm(), 1e-12 * m.norm());
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 6, 6>> eig(m);
+      const auto& values = eig.eigenvalues();
+      EXPECT_GE(values(0), -1e-12 * values(5));
+      // Within the cutoff three positive modes (squeeze; two of relative sliding and rotation: the
+      // rolling-free rotation of the pair is a null mode with the translations), beyond it none.
+      const int positive = static_cast<int>((values.array() > 1e-9 * std::max(values(5), Real(1))).count());
+      EXPECT_EQ(positive, g.reducedGap < parameters.cutoff ? 3 : 0);
+    }
+  }
 }
 
 // --- An isolated pair: squeeze and sliding.

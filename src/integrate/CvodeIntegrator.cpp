@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "CvodeCallbacks.hpp"
 #include "OdeLinearSolver.hpp"
@@ -62,6 +63,12 @@ struct CvodeIntegrator::Impl {
   // The bound shrank since the last step: the step CVODE has already planned may exceed it.
   bool boundTightened = false;
   long stalledSteps = 0;  // consecutive steps that left t unchanged (h below roundoff)
+  // The last state returned (at t): what a failed root evaluation goes back to. CVODE has already
+  // advanced its history when it evaluates the roots at a step's end, so it cannot retry itself.
+  std::vector<Real> lastReturned;
+  int rootRetries = 0;  // consecutive recoverable root-function failures
+  static constexpr int kMaxRootRetries = 4;
+  Real retryMaxStep = 0;  // a bound for the retried step (0: none)
   static constexpr long kMaxStalledSteps = 10;  // as CVODE's default number of such warnings
   // CVODE's own counters from CVODE runs that ended (CVodeReInit zeroes them, numerics.md
   // "Friction and switches"; so does re-creation).
@@ -93,7 +100,7 @@ struct CvodeIntegrator::Impl {
   }
 
   void applyMaxStep() {
-    const Real bound = tighterBound(settings.maxStep, requestedMaxStep);
+    const Real bound = tighterBound(tighterBound(settings.maxStep, requestedMaxStep), retryMaxStep);
     if (!cvode || bound == appliedMaxStep) return;
     check(CVodeSetMaxStep(cvode.get(), bound), "CVodeSetMaxStep");  // 0 means no bound
     if (bound > 0 && (appliedMaxStep <= 0 || bound < appliedMaxStep)) boundTightened = true;
@@ -218,6 +225,7 @@ void CvodeIntegrator::initialize(Real t0, const Real* y0) {
   }
   std::memcpy(N_VGetArrayPointer(m.y.get()), y0, static_cast<std::size_t>(n) * sizeof(Real));
   m.t = t0;
+  m.lastReturned.assign(y0, y0 + n);
   m.callbacks.clearFailures();
   m.createMemory(t0);
 }
@@ -257,14 +265,32 @@ CvodeIntegrator::StepResult CvodeIntegrator::step(Real tStop) {
     m.check(CVodeSetStopTime(mem, tStopEffective), "CVodeSetStopTime");
     flag = CVode(mem, tStop, m.y.get(), &tReturned, CV_ONE_STEP);
   }
+  if (flag == CV_RTFUNC_FAIL && !m.callbacks.callbackFailureFatal && m.rootRetries < Impl::kMaxRootRetries) {
+    // The root functions failed recoverably (the model could not be evaluated at the step's end or
+    // at a point of the root search): CVODE treats any root failure as fatal, so go back to the last
+    // returned state and take a smaller step from there, as CVODE does for a failed right-hand side.
+    Real hLast = 0;
+    CVodeGetLastStep(mem, &hLast);
+    ++m.rootRetries;
+    restart(m.t, m.lastReturned.data());
+    m.retryMaxStep = 0.25 * (hLast > 0 ? hLast : (tStop - m.t));
+    m.applyMaxStep();
+    return step(tStop);
+  }
   if (flag < 0) m.throwStepFailure(flag);
   if (m.checkProgress(stepsTaken, tn)) m.boundTightened = false;
+  m.rootRetries = 0;
+  if (m.retryMaxStep > 0) {  // the retried step went through: lift its bound
+    m.retryMaxStep = 0;
+    m.applyMaxStep();
+  }
 
   StepResult result = m.reportStep(flag, tReturned, clipped, tStop);
   const StepRequest request = m.ode.afterStep(result.t, state());
   m.requestedMaxStep = request.maxStep;
   m.applyMaxStep();
   if (request.restart) restart(result.t, state());
+  m.lastReturned.assign(state(), state() + m.n);
   return result;
 }
 
@@ -278,6 +304,7 @@ void CvodeIntegrator::restart(Real t, const Real* y) {
   m.check(CVodeReInit(m.cvode.get(), t, m.y.get()), "CVodeReInit");
   m.retired += live;  // only now: CVodeReInit has zeroed CVODE's counters
   m.t = t;
+  m.lastReturned.assign(data, data + m.n);
   ++m.restarts;
 }
 
