@@ -4,6 +4,7 @@
 #include <random>
 
 #include "shearjam/dynamics/StressControlledModel.hpp"
+#include "UserDefaults.hpp"
 
 namespace shearjam::testing {
 
@@ -30,11 +31,9 @@ inline std::vector<Vec2> randomPositions(const Scene& scene, unsigned seed) {
   return x;
 }
 
+// Lubrication, contacts and springs with friction coefficient mu, every other value a user's default.
 inline Scene withAllEffects(Scene s, Real mu = std::numeric_limits<Real>::infinity()) {
-  s.lubrication = LubricationParameters{};
-  s.contact = NormalContactParameters{100};
-  s.friction = TangentialSpringParameters{50, mu, 1e-3};
-  return s;
+  return withUserEffects(std::move(s), {frictionOverride(mu)});
 }
 
 }  // namespace shearjam::testing
@@ -94,7 +93,7 @@ inline PairGeometry pairWithSeparation(Vec2 r, Real ai, Real aj) {
 }  // namespace shearjam::testing
 
 // --- Shared with the benchmarks (bench/): the model of a FIRE-relaxed random packing with every
-// effect at its case-file default (lubrication, k_n = 2000, mu = infinity springs), evaluated at
+// effect at its case-file default (lubrication, contacts, mu = infinity springs), evaluated at
 // imposed stress 1.
 #include <memory>
 
@@ -118,9 +117,7 @@ inline PackedModel packedModel(int n, Real phi, unsigned seed) {
   scene.lx = p.lx;
   scene.ly = p.ly;
   scene.radius = p.radius;
-  scene.lubrication = LubricationParameters{};
-  scene.contact = NormalContactParameters{2000};
-  scene.friction = TangentialSpringParameters{1000, std::numeric_limits<Real>::infinity(), 1e-3, 2e-4};
+  scene = withAllEffects(std::move(scene));
   PackedModel m;
   m.model = std::make_unique<StressControlledModel>(scene);
   m.positions = p.position;

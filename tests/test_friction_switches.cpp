@@ -15,6 +15,7 @@
 namespace shearjam {
 namespace {
 
+// Not a user's k_n and k_t: mu k_n / k_t = 1 makes the onset angles below come out analytically.
 constexpr Real kn = 100, kt = 50, mu = 0.5;  // mu k_n / k_t = 1
 
 // Two discs in a large sheared box, contacts and finite friction, no lubrication: out of contact

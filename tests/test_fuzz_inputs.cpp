@@ -8,6 +8,7 @@
 #include <random>
 
 #include "CliHarness.hpp"
+#include "UserDefaults.hpp"
 #include "shearjam/app/CaseSchema.hpp"
 #include "shearjam/app/Checkpoint.hpp"
 #include "shearjam/app/ConfigurationCheck.hpp"
@@ -115,8 +116,7 @@ TEST(Fuzz, ConfigurationReaderAcceptsOrRefusesEveryMutant) {
     scene.lx = c.Lx;
     scene.ly = c.Ly;
     scene.radius = c.radius;
-    scene.lubrication = LubricationParameters{};
-    scene.contact = NormalContactParameters{100};
+    scene = testing::withUserEffects(scene, {"effects.friction=off"});
     StressControlledModel model(scene);
     model.makeState(c.position, c.angle, c.strain);
   });

@@ -119,9 +119,8 @@ TEST(PairListRebuild, NoRebuildBelowHalfTheSkin) {
 // Sixteen discs on a sparse 4 x 4 lattice have no listed pair: the spring capacity is its minimum,
 // 16. Gathered into a tight cluster they list many more pairs than that, and the rebuild runs out.
 TEST(ResizeState, GrowsTheCapacityAndKeepsStateSpringsAndModes) {
-  Scene scene = testing::bidisperseScene(16, 0.3, 1);
-  scene.contact = NormalContactParameters{100};
-  scene.friction = TangentialSpringParameters{50, 0.5, 1e-3};
+  Scene scene = testing::withUserEffects(testing::bidisperseScene(16, 0.3, 1),
+                                         {"effects.lubrication=off", "effects.friction=0.5"});
   scene.skin = 0.3;
   const Real spacing = scene.lx / 4;
   std::vector<Vec2> sparse, cluster;

@@ -56,7 +56,7 @@ Eigen::Matrix2d fdInSeparation(Vec2 r, Real ai, Real aj, F force) {
 }
 
 TEST(PairJacobians, NormalContactForceJacobian) {
-  const NormalContact contact(NormalContactParameters{100});
+  const NormalContact contact(NormalContactParameters{});  // a user's k_n
   for (const ContactCase& k : kContacts) {
     const Vec2 r = (k.ai + k.aj - k.overlap) * Vec2{std::cos(k.angle), std::sin(k.angle)};
     const Eigen::Matrix2d J = contact.forceJacobian(testing::pairWithSeparation(r, k.ai, k.aj));
@@ -73,6 +73,7 @@ TEST(PairJacobians, NormalContactForceJacobian) {
 // engagementOverlap; d_e = 0.05 puts every case but the 0.2 overlap on the ramp, none at its kink).
 TEST(PairJacobians, TangentialSpringJacobianAndSpringDerivative) {
   for (Real de : {0.0, 0.05}) {
+    // k_t = 50 and d_e are inputs of this law check, which holds for any; d_e is varied on purpose.
     const TangentialSpring spring(
         TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, de}, 20);
     for (const ContactCase& k : kContacts) {

@@ -97,7 +97,7 @@ TEST(PairLaws, StrainForcingObeysThirdLawAndTorqueBalance) {
 TEST(PairLaws, NormalContactForcesAreOppositeAndRepulsive) {
   for (const Radii& a : kRadii)
     for (Real th : {0.0, 0.7, 2.2, 3.9, 5.1}) {
-      const NormalContact contact(NormalContactParameters{100});
+      const NormalContact contact(NormalContactParameters{100});  // k_n = 100: the expectations use it
       const Real d = 0.013;
       const Vec2 n{std::cos(th), std::sin(th)};
       const PairGeometry g = testing::pairWithSeparation((a.ai + a.aj - d) * n, a.ai, a.aj);
@@ -121,7 +121,7 @@ TEST(PairLaws, ModelContactForceVectorIsAntisymmetric) {
       Scene scene;
       scene.lx = scene.ly = 20;
       scene.radius = {a.ai, a.aj};
-      scene.contact = NormalContactParameters{100};
+      scene.contact = NormalContactParameters{100};  // k_n = 100: the expectations use it
       StressControlledModel model(scene);
       const Real strain = 0.37, d = 0.02;
       const Vec2 n{std::cos(1.1), std::sin(1.1)};
@@ -146,6 +146,7 @@ TEST(PairLaws, TangentialSpringForcesOppositeTorquesSameSign) {
   // Without and with the engagement ramp (F_t = k_t s min(1, d / d_e), d_e = 0.05, here d = 0.01:
   // the factor e = 0.2 scales forces and torques alike).
   for (Real de : {0.0, 0.05}) {
+    // k_t = 50: the expectations use it; d_e is varied on purpose.
     const TangentialSpring spring(
         TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, de}, 20);
     const Real e = de > 0 ? 0.01 / de : 1;
@@ -171,7 +172,8 @@ TEST(PairLaws, TangentialSpringForcesOppositeTorquesSameSign) {
 // --- Friction signs (model.md §4).
 class FrictionSigns : public ::testing::TestWithParam<Radii> {
  protected:
-  TangentialSpring spring{TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3}, 20};
+  // Signs only: any k_t; no engagement ramp, so that the force is k_t s exactly.
+  TangentialSpring spring{TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, 0}, 20};
 };
 
 // Two touching discs spinning in the same sense slide against each other at the contact:

@@ -100,8 +100,8 @@ INSTANTIATE_TEST_SUITE_P(Configurations, DenseResistance,
                                            DenseCase{100, 0.85, 7, false}));
 
 TEST(DragOnly, WithoutLubricationRIsExactlyTheDragDiagonal) {
-  Scene scene = testing::bidisperseScene(60, 0.85, 3);
-  scene.contact = NormalContactParameters{100};
+  Scene scene = testing::withUserEffects(testing::bidisperseScene(60, 0.85, 3),
+                                         {"effects.lubrication=off", "effects.friction=off"});
   const std::vector<Vec2> x = testing::randomPositions(scene, 7);
   StressControlledModel model(scene);
   std::vector<Real> y = model.makeState(x, std::vector<Real>(x.size(), 0.0), 0.1);

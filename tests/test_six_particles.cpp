@@ -38,8 +38,9 @@ class SixParticles : public ::testing::Test {
     scene.lubrication = LubricationParameters{in.at("lubrication").at("delta").get<double>(),
                                               in.at("lubrication").at("cutoff").get<double>()};
     scene.contact = NormalContactParameters{in.at("contact").at("kn").get<double>()};
+    // The reference's own values, not a user's defaults: its formulas have no engagement ramp.
     scene.friction = TangentialSpringParameters{in.at("contact").at("kt").get<double>(),
-                                                std::numeric_limits<Real>::infinity(), 1e-3};
+                                                std::numeric_limits<Real>::infinity(), 1e-3, 0};
     scene.skin = 0.3;  // the 8 x 8 box allows a list distance below 4
     model = std::make_unique<StressControlledModel>(scene);
     std::vector<Vec2> x;

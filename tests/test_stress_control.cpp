@@ -146,9 +146,7 @@ TEST(DiluteStress, ShearRateIsImposedStressExactly) {
   Scene scene;
   scene.lx = scene.ly = 30;
   scene.radius = {1, 1.4, 1, 1.4, 1};
-  scene.lubrication = LubricationParameters{};
-  scene.contact = NormalContactParameters{100};
-  scene.friction = TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3};
+  scene = testing::withAllEffects(scene);
   StressControlledModel model(scene);
   // Gaps (in abar): 0.7, 0.6, 0.55 (listed: below xi_c + skin / abar), the rest far apart.
   const std::vector<Vec2> x = {
@@ -191,8 +189,9 @@ TwoDiscs twoDiscs(const SignCase& c, Real d, Real s = 0, bool friction = false) 
   Scene scene;
   scene.lx = scene.ly = 20;
   scene.radius = {c.ai, c.aj};
+  // k_n = 100 and k_t = 50 without ramp: the expected stresses below are written with them.
   scene.contact = NormalContactParameters{100};
-  if (friction) scene.friction = TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3};
+  if (friction) scene.friction = TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, 0};
   TwoDiscs t;
   t.model = std::make_unique<StressControlledModel>(scene);
   const Vec2 n{std::cos(c.angle), std::sin(c.angle)};

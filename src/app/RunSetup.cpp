@@ -31,8 +31,7 @@ RunSetup setupFromCase(const io::Case& c) {
   } else if (mu) {
     throw InputError(c.sourceName() + ": [effects] friction: friction needs contacts (effects.contact = on) or friction = off");
   }
-  s.integrator.method = c.string("integrator", "method") == "explicit_euler" ? integrate::Method::ExplicitEuler
-                                                                             : integrate::Method::Bdf;
+  s.integrator.method = integrate::methodNamed(c.string("integrator", "method"));
   s.integrator.maxDisplacement = c.real("integrator", "max_displacement");
   if (s.integrator.method == integrate::Method::ExplicitEuler)
     s.integrator.maxStep = c.real("integrator", "explicit_max_step");
@@ -46,8 +45,8 @@ RunSetup setupFromCase(const io::Case& c) {
   s.tolerances.imageShift = c.real("integrator", "scale_image_shift");
   s.plan.maxSteps = static_cast<long>(c.integer("integrator", "max_steps"));
 
-  s.plan.stresses = c.reals("protocol", "stage");
-  if (s.plan.stresses.empty()) s.plan.stresses = {1, -1, 0};
+  // No stage keys: StagePlan's own programme (a repeated key declares no list default).
+  if (const std::vector<Real> stages = c.reals("protocol", "stage"); !stages.empty()) s.plan.stresses = stages;
   s.plan.maxStageStrain = c.real("protocol", "max_strain");
   s.plan.maxStageTime = c.real("protocol", "max_stage_time");
   s.plan.velocityThreshold = c.real("protocol", "velocity_threshold");
@@ -147,7 +146,7 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, b
   p.sizeRatio = c.real("system", "size_ratio");
   p.seed = static_cast<unsigned long>(c.integer("system", "seed"));
   p.minGap = c.real("system", "min_gap");
-  p.relaxation = c.string("system", "relaxation") == "brownian" ? PackingRelaxation::Brownian : PackingRelaxation::Fire;
+  p.relaxation = relaxationNamed(c.string("system", "relaxation"));
   Packing packing;
   explainBoxTooSmall(c, [&] { packing = makeRandomPacking(p); });
   scene.lx = packing.lx;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "shearjam/app/Checkpoint.hpp"
+#include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/dynamics/Scene.hpp"
 #include "shearjam/dynamics/ToleranceScales.hpp"
 #include "shearjam/integrate/IntegratorSettings.hpp"
@@ -30,8 +32,8 @@ struct InitialConfiguration {
 };
 
 struct OutputSettings {
-  Real snapshotStrain = 0;
-  long checkpointSteps = 1000;
+  Real snapshotStrain = declaredDefault(recorderParameters(), "output", "snapshot_strain");
+  long checkpointSteps = static_cast<long>(declaredDefault(checkpointParameters(), "output", "checkpoint_steps"));
 };
 
 struct RunSetup {

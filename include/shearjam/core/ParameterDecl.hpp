@@ -1,8 +1,11 @@
 #pragma once
 // Declarations of case-file parameters: plain data, so that every component can declare its own
 // keys next to its code (the io layer parses and validates from these declarations alone).
+#include <charconv>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace shearjam {
@@ -56,6 +59,28 @@ inline ParameterDecl integerParameter(std::string section, std::string key, std:
                                   std::move(help));
   d.type = ParamType::Integer;
   return d;
+}
+
+// The declared default text of section.key in a component's declarations. The settings structs take
+// their default member values from here, so that the value a user gets from the case schema and the
+// value of a default-constructed struct are one declaration and cannot disagree.
+inline std::string declaredDefaultText(const std::vector<ParameterDecl>& decls, std::string_view section,
+                                              std::string_view key) {
+  for (const ParameterDecl& d : decls)
+    if (d.section == section && d.key == key && d.defaultValue) return *d.defaultValue;
+  throw std::logic_error("no declared default for [" + std::string(section) + "] " + std::string(key));
+}
+
+// The same default as a number (a real or an integer declaration; "inf" is not accepted here).
+inline double declaredDefault(const std::vector<ParameterDecl>& decls, std::string_view section,
+                              std::string_view key) {
+  const std::string text = declaredDefaultText(decls, section, key);
+  double value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size())
+    throw std::logic_error("declared default of [" + std::string(section) + "] " + std::string(key) +
+                           " is not a number: " + text);
+  return value;
 }
 
 }  // namespace shearjam

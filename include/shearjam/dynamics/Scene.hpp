@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "shearjam/geometry/NeighbourList.hpp"
 #include "shearjam/physics/Lubrication.hpp"
 #include "shearjam/physics/NormalContact.hpp"
 #include "shearjam/physics/TangentialSpring.hpp"
@@ -16,7 +17,7 @@ struct Scene {
   std::optional<LubricationParameters> lubrication;
   std::optional<NormalContactParameters> contact;
   std::optional<TangentialSpringParameters> friction;  // needs contact; absent means mu = 0
-  Real skin = 0.5;                                     // pair-list skin, in a
+  Real skin = declaredDefault(pairListParameters(), "system", "skin");  // pair-list skin, in a
 };
 
 }  // namespace shearjam

@@ -23,10 +23,14 @@
 
 namespace shearjam {
 
+// The case-file keys of the scales (see docs/case-file.md); the defaults below come from them.
+std::vector<ParameterDecl> toleranceParameters();
+
 struct ToleranceScales {
-  Real position = 1;    // a
-  Real spring = 1;      // a
-  Real imageShift = 1;  // a: the strain's tolerance is rtol imageShift / L_y
+  Real position = declaredDefault(toleranceParameters(), "integrator", "scale_position");  // a
+  Real spring = declaredDefault(toleranceParameters(), "integrator", "scale_spring");      // a
+  // a: the strain's tolerance is rtol imageShift / L_y
+  Real imageShift = declaredDefault(toleranceParameters(), "integrator", "scale_image_shift");
 };
 
 // w (length layout.size()) for the relative tolerance rtol. `radius` per particle; `slots` says
@@ -34,7 +38,5 @@ struct ToleranceScales {
 void fillErrorWeights(const StateLayout& layout, const ToleranceScales& scales, const std::vector<Real>& radius,
                       const SpringSlots& slots, Real boxHeight, Real rtol, Real* w);
 
-// The case-file keys of the scales (see docs/case-file.md).
-std::vector<ParameterDecl> toleranceParameters();
 
 }  // namespace shearjam

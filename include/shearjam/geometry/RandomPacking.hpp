@@ -9,6 +9,7 @@
 //    of the harmonic overlap energy sum_pairs d^2 / 2, where the forces vanish.
 #include "shearjam/core/ParameterDecl.hpp"
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shearjam/core/Vec2.hpp"
@@ -19,14 +20,24 @@ namespace shearjam {
 // 97, 170201 (2006)) or overdamped Brownian-like steps whose noise is switched off gradually.
 enum class PackingRelaxation { Fire, Brownian };
 
+// The case-file keys this component owns (see docs/case-file.md); the defaults below come from them.
+std::vector<ParameterDecl> packingParameters();
+
+// The relaxation named by a case file's [system] relaxation.
+inline PackingRelaxation relaxationNamed(const std::string& name) {
+  return name == "brownian" ? PackingRelaxation::Brownian : PackingRelaxation::Fire;
+}
+
+inline double packingDefault(std::string_view key) { return declaredDefault(packingParameters(), "system", key); }
+
 struct PackingSettings {
-  int particles = 500;
-  Real areaFraction = 0.8;
-  Real sizeRatio = 1.4;    // a_large / a_small; N_small / N_large = sizeRatio^2 (equal areas)
-  unsigned long seed = 1;
-  Real minGap = 0.01;      // g: every surface gap at least this (in a) below jamming
-  PackingRelaxation relaxation = PackingRelaxation::Fire;
-  long maxIterations = 200000;  // per relaxation attempt
+  int particles = static_cast<int>(packingDefault("particles"));
+  Real areaFraction = packingDefault("area_fraction");
+  Real sizeRatio = packingDefault("size_ratio");  // a_large / a_small; N_small / N_large = sizeRatio^2 (equal areas)
+  unsigned long seed = static_cast<unsigned long>(packingDefault("seed"));
+  Real minGap = packingDefault("min_gap");  // g: every surface gap at least this (in a) below jamming
+  PackingRelaxation relaxation = relaxationNamed(declaredDefaultText(packingParameters(), "system", "relaxation"));
+  long maxIterations = 200000;  // per relaxation attempt (not a case-file key)
 };
 
 struct Packing {
@@ -56,7 +67,5 @@ Real smallestGap(const Packing& packing);
 // "contact_free" or "minimum_overlap", as run.json records it.
 std::string packingStateName(const Packing& packing);
 
-// The case-file keys this component owns (see docs/case-file.md).
-std::vector<ParameterDecl> packingParameters();
 
 }  // namespace shearjam

@@ -9,9 +9,13 @@
 
 namespace shearjam {
 
+// The case-file keys this component owns (see docs/case-file.md); the defaults below come from them.
+std::vector<ParameterDecl> lubricationParameters();
+
 struct LubricationParameters {
-  Real regularisation = 1e-3;  // delta
-  Real cutoff = 0.5;           // xi_c, reduced gap beyond which a pair does not interact
+  Real regularisation = declaredDefault(lubricationParameters(), "lubrication", "regularisation");  // delta
+  // xi_c, reduced gap beyond which a pair does not interact
+  Real cutoff = declaredDefault(lubricationParameters(), "lubrication", "cutoff");
 };
 
 struct GapFunctions {
@@ -44,8 +48,5 @@ class Lubrication {
  private:
   LubricationParameters p_;
 };
-
-// The case-file keys this component owns (see docs/case-file.md).
-std::vector<ParameterDecl> lubricationParameters();
 
 }  // namespace shearjam

@@ -9,8 +9,11 @@
 
 namespace shearjam {
 
+// The case-file keys this component owns (see docs/case-file.md); the defaults below come from them.
+std::vector<ParameterDecl> normalContactParameters();
+
 struct NormalContactParameters {
-  Real stiffness = 150;  // k_n in F0/a (the case schema's default)
+  Real stiffness = declaredDefault(normalContactParameters(), "contact", "normal_stiffness");  // k_n in F0/a
 };
 
 class NormalContact {
@@ -28,8 +31,5 @@ class NormalContact {
  private:
   NormalContactParameters p_;
 };
-
-// The case-file keys this component owns (see docs/case-file.md).
-std::vector<ParameterDecl> normalContactParameters();
 
 }  // namespace shearjam

@@ -11,16 +11,23 @@
 
 namespace shearjam {
 
+// The case-file keys this component owns (see docs/case-file.md); the defaults below come from them.
+std::vector<ParameterDecl> tangentialSpringParameters();
+
 struct TangentialSpringParameters {
-  Real stiffness = 50;                                    // k_t in F0/a
-  Real friction = std::numeric_limits<Real>::infinity();  // mu; infinity: never slides
-  Real relaxationTime = 1e-3;                             // tau_r: out of contact ds/dt = -s / tau_r
+  // k_t in F0/a. No default here: the case's default is 0.5 k_n (app/RunSetup), which this struct
+  // cannot know; NaN makes a forgotten value fail in the constructor.
+  Real stiffness = std::numeric_limits<Real>::quiet_NaN();
+  // mu; infinity: never slides. No default here: [effects] friction declares it (app/CaseSchema).
+  Real friction = std::numeric_limits<Real>::quiet_NaN();
+  // tau_r: out of contact ds/dt = -s / tau_r
+  Real relaxationTime = declaredDefault(tangentialSpringParameters(), "friction", "relaxation_time");
   // The spring force engages linearly over this overlap: F_t = k_t s min(1, d / d_e). Our choice,
   // not in the references: with mu = infinity the spring force would otherwise jump to zero when a
   // loaded contact opens, a discontinuity of the right-hand side at every contact break (measured:
   // ten times more Newton failures). With finite mu the Coulomb cap already makes it continuous,
   // and the ramp is not applied. 0 switches the ramp off.
-  Real engagementOverlap = 0;
+  Real engagementOverlap = declaredDefault(tangentialSpringParameters(), "friction", "engagement_overlap");
 };
 
 // Whether a contact spring follows the surfaces (stick) or rides the Coulomb cone (slide).
@@ -68,8 +75,5 @@ class TangentialSpring {
   TangentialSpringParameters p_;
   Real boxHeight_;
 };
-
-// The case-file keys this component owns (see docs/case-file.md).
-std::vector<ParameterDecl> tangentialSpringParameters();
 
 }  // namespace shearjam
