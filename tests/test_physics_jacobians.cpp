@@ -149,10 +149,13 @@ bool putEveryOtherContactSliding(Frozen& f) {
 // restricted to contacts whose sliding rule is clear of its kink sgn(s) v_t = cone rate (a central
 // difference across the kink would mix the two branches); the rest stick.
 Frozen makeFrozen(bool lubrication, int n, Real strain, Real imposed, Real engagement = 0,
-                  Real mu = std::numeric_limits<Real>::infinity()) {
+                  Real mu = std::numeric_limits<Real>::infinity(), bool repulsion = false) {
   for (unsigned seed = 1; seed < 200; ++seed) {
     Scene scene = testing::withAllEffects(testing::bidisperseScene(n, 0.82, seed), mu);
     if (!lubrication) scene.lubrication.reset();
+    // lambda = 0.02 a, not the default 0.05: its range of 30 lambda must fit the 16-disc box's pair list.
+    if (repulsion)
+      scene.repulsion = testing::userDefaults({"effects.repulsion=on", "repulsion.length=0.02"}).scene.repulsion;
     scene.friction->engagementOverlap = engagement;
     scene.skin = 0.3;
     std::vector<Vec2> x =
@@ -215,6 +218,20 @@ Eigen::MatrixXd fdJacobian(std::vector<Real> y,
 Eigen::MatrixXd handContactJacobian(const StressControlledModel& model, const Evaluation& e) {
   const StateLayout& L = model.layout();
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * L.particles, L.size());
+  // The repulsion, in and out of contact: central, so the same four blocks and no torque.
+  if (const auto& repulsion = model.repulsion())
+    for (const PairGeometry& g : e.pairs) {
+      if (!repulsion->acts(g)) continue;
+      const Eigen::Matrix2d J = repulsion->forceJacobian(g);
+      const Index ci[2] = {L.x(g.i), L.x(g.j)};
+      K.block<2, 2>(ci[0], ci[1]) += J;
+      K.block<2, 2>(ci[0], ci[0]) -= J;
+      K.block<2, 2>(ci[1], ci[1]) -= J;
+      K.block<2, 2>(ci[1], ci[0]) += J;
+      const Eigen::Vector2d dFi = -g.image * model.box().ly() * J.col(0);
+      K.block<2, 1>(ci[0], L.strain()) += dFi;
+      K.block<2, 1>(ci[1], L.strain()) -= dFi;
+    }
   const auto& slotOf = model.springSlots().slotOf();
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
@@ -256,10 +273,11 @@ struct Variant {
   bool lubrication;
   Real engagement;  // TangentialSpringParameters::engagementOverlap (0: no ramp)
   Real mu = std::numeric_limits<Real>::infinity();  // finite: sticking and sliding slots
+  bool repulsion = false;  // the short-range repulsion on (a user's defaults for it)
 };
 std::string describe(const Variant& v) {
   return std::string(v.lubrication ? "lubrication on" : "lubrication off") + ", engagement overlap " +
-         std::to_string(v.engagement) + ", mu " + std::to_string(v.mu);
+         std::to_string(v.engagement) + ", mu " + std::to_string(v.mu) + (v.repulsion ? ", repulsion" : "");
 }
 void PrintTo(const Variant& v, std::ostream* os) { *os << describe(v); }
 
@@ -268,7 +286,7 @@ class ModelJacobians : public ::testing::TestWithParam<Variant> {};
 TEST_P(ModelJacobians, ContactForceVectorAgainstFiniteDifferences) {
   const Variant v = GetParam();
   const bool lubrication = v.lubrication;
-  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement, v.mu);
+  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement, v.mu, v.repulsion);
   ASSERT_TRUE(f.model);
   StressControlledModel& model = *f.model;
   const Eigen::MatrixXd K = handContactJacobian(model, model.evaluate(f.y.data()));
@@ -295,7 +313,7 @@ Eigen::MatrixXd dense(const linalg::CscMatrix& m) {
 TEST_P(ModelJacobians, NewtonMatrixBlocks) {
   const Variant v = GetParam();
   const bool lubrication = v.lubrication;
-  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement, v.mu);
+  Frozen f = makeFrozen(lubrication, 16, 0.37, 1.0, v.engagement, v.mu, v.repulsion);
   ASSERT_TRUE(f.model);
   StressControlledModel& model = *f.model;
   const StateLayout& L = model.layout();
@@ -485,7 +503,7 @@ class FrozenHydrodynamicsRates {
 TEST_P(ModelJacobians, NewtonSolveInvertsFiniteDifferenceNewtonMatrix) {
   const Variant v = GetParam();
   for (Real gamma : {1e-3, 1e-2}) {
-    Frozen f = makeFrozen(v.lubrication, 16, 0.37, 1.0, v.engagement, v.mu);
+    Frozen f = makeFrozen(v.lubrication, 16, 0.37, 1.0, v.engagement, v.mu, v.repulsion);
     ASSERT_TRUE(f.model);
     StressControlledModel& model = *f.model;
     const Index n = model.size();
@@ -521,11 +539,14 @@ TEST_P(ModelJacobians, NewtonSolveInvertsFiniteDifferenceNewtonMatrix) {
 // finite friction (mu = 0.5, where the ramp does not apply) with sticking and sliding slots.
 INSTANTIATE_TEST_SUITE_P(Variants, ModelJacobians,
                          ::testing::Values(Variant{false, 0}, Variant{true, 0}, Variant{false, 0.05},
-                                           Variant{true, 0.05}, Variant{false, 0, 0.5}, Variant{true, 0, 0.5}),
+                                           Variant{true, 0.05}, Variant{false, 0, 0.5}, Variant{true, 0, 0.5},
+                                           Variant{false, 0.05, std::numeric_limits<Real>::infinity(), true},
+                                           Variant{true, 0, 0.5, true}),
                          [](const ::testing::TestParamInfo<Variant>& info) {
                            return std::string(info.param.lubrication ? "Lubrication" : "NoLubrication") +
                                   (info.param.engagement > 0 ? "EngagementRamp" : "NoRamp") +
-                                  (std::isfinite(info.param.mu) ? "FiniteFriction" : "");
+                                  (std::isfinite(info.param.mu) ? "FiniteFriction" : "") +
+                                  (info.param.repulsion ? "Repulsion" : "");
                          });
 
 }  // namespace

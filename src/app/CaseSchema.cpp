@@ -8,6 +8,7 @@
 #include "shearjam/io/Case.hpp"
 #include "shearjam/physics/Lubrication.hpp"
 #include "shearjam/physics/NormalContact.hpp"
+#include "shearjam/physics/Repulsion.hpp"
 #include "shearjam/physics/TangentialSpring.hpp"
 #include "shearjam/protocol/StagePlan.hpp"
 
@@ -30,6 +31,8 @@ io::Schema build() {
                 "effects.friction = <mu>|inf", [](const io::Case& c) {
                   return c.offOrRealOrInfinity("effects", "friction").has_value() && on(c, "contact");
                 }});
+  s.addSection({"repulsion", "Short-range repulsion F_R exp(-h / lambda) (model.md §4).", "effects.repulsion = on",
+                [](const io::Case& c) { return on(c, "repulsion"); }});
   s.addSection({"protocol", "The stress programme (model.md §7).", "", {}});
   s.addSection({"integrator", "Time integration: CVODE (BDF, the default) or explicit Euler.", "", {}});
   s.addSection({"output", "What is written, and how often.", "", {}});
@@ -58,6 +61,15 @@ io::Schema build() {
   {
     io::ParameterDecl d;
     d.section = "effects";
+    d.key = "repulsion";
+    d.type = ParamType::Boolean;
+    d.defaultValue = "off";
+    d.help = "switch the short-range repulsion between the surfaces on or off";
+    s.add(d);
+  }
+  {
+    io::ParameterDecl d;
+    d.section = "effects";
     d.key = "friction";
     d.type = ParamType::OffOrRealOrInfinity;
     d.defaultValue = "inf";
@@ -67,7 +79,7 @@ io::Schema build() {
     s.add(d);
   }
   // Every other key is declared by the component that owns it.
-  for (const auto& list : {lubricationParameters(), normalContactParameters(), tangentialSpringParameters(),
+  for (const auto& list : {lubricationParameters(), normalContactParameters(), tangentialSpringParameters(), repulsionParameters(),
                            stagePlanParameters(), integrate::integratorParameters(), toleranceParameters(),
                            recorderParameters(), checkpointParameters()})
     for (const auto& d : list) s.add(d);

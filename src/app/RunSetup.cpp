@@ -31,6 +31,8 @@ RunSetup setupFromCase(const io::Case& c) {
   } else if (mu) {
     throw InputError(c.sourceName() + ": [effects] friction: friction needs contacts (effects.contact = on) or friction = off");
   }
+  if (c.boolean("effects", "repulsion"))
+    s.scene.repulsion = RepulsionParameters{c.real("repulsion", "force"), c.real("repulsion", "length")};
   s.integrator.method = integrate::methodNamed(c.string("integrator", "method"));
   s.integrator.maxDisplacement = c.real("integrator", "max_displacement");
   if (s.integrator.method == integrate::Method::ExplicitEuler)

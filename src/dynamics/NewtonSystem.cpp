@@ -24,16 +24,16 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
   forceByStrain_ = Eigen::VectorXd::Zero(3 * particles_);
   contacts_.clear();
   springRows_.assign(springs_, SpringRow{});
-  if (model.contact()) {
+  if (model.contact() || model.repulsion()) {
     // d gdot / dy = -(d sigma_I / dy) / sigma_P, sigma_I = (6 pi / A)(W_xy - V_c . R_FE:E_hat).
     const Real rateByStresslet = -stressletToStress(model.box().area()) / e.unitRateStressXY;
     const auto& slotOf = model.springSlots().slotOf();
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
       const PairGeometry& g = e.pairs[k];
       const Index slot = friction ? slotOf[k] : -1;
-      Vec2 force;  // contact force on i, normal plus spring
+      Vec2 force;  // direct force on i: normal contact plus spring, plus the repulsion
       contacts_.push_back(contactBlock(model, e, g, slot, force));
-      if (NormalContact::inContact(g)) {
+      if (NormalContact::inContact(g) || (model.repulsion() && model.repulsion()->acts(g))) {
         addRateGradient(L, e, g, contacts_.back(), force, rateByStresslet);
         addForceByStrain(g, contacts_.back());
       }
@@ -61,12 +61,11 @@ void NewtonSystem::freezeHydrodynamics(const StressControlledModel& model, const
   c_ = e.strainForcing + R_ * uhat;
 }
 
-// The derivatives of one listed pair's contact force (zero out of contact: the block is kept so
-// that the pattern stays fixed). `force` returns the pair's force on i, normal plus spring.
+// The derivatives of one listed pair's direct force (zero where nothing acts: the block is kept so
+// that the pattern stays fixed). `force` returns the pair's force on i: normal contact plus spring,
+// plus the repulsion.
 NewtonSystem::ContactBlock NewtonSystem::contactBlock(const StressControlledModel& model, const Evaluation& e,
                                                       const PairGeometry& g, Index slot, Vec2& force) const {
-  const StateLayout& L = model.layout();
-  const auto& friction = model.friction();
   ContactBlock b;
   b.i = g.i;
   b.j = g.j;
@@ -74,8 +73,22 @@ NewtonSystem::ContactBlock NewtonSystem::contactBlock(const StressControlledMode
   b.ai = g.ai;
   b.aj = g.aj;
   b.slot = slot;
+  force = Vec2{};
+  if (model.contact() && NormalContact::inContact(g)) contactPart(model, e, g, b, force);
+  // The repulsion acts over its own range, in and out of contact.
+  if (const auto& repulsion = model.repulsion(); repulsion && repulsion->acts(g)) {
+    force += repulsion->forceOnI(g);
+    b.forceJacobian += repulsion->forceJacobian(g);
+  }
+  return b;
+}
+
+// The touching pair's contact and spring parts of its block and force.
+void NewtonSystem::contactPart(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g,
+                               ContactBlock& b, Vec2& force) const {
+  const StateLayout& L = model.layout();
+  const auto& friction = model.friction();
   force = model.contact()->forceOnI(g);
-  if (!NormalContact::inContact(g)) return b;
   b.forceJacobian = model.contact()->forceJacobian(g);
   if (b.slot >= 0) {
     const Real s = e.state[L.spring(b.slot)];
@@ -87,7 +100,6 @@ NewtonSystem::ContactBlock NewtonSystem::contactBlock(const StressControlledMode
     const PairVector fs = friction->force(g, s);
     force += Vec2{fs(0), fs(1)};
   }
-  return b;
 }
 
 // A touching pair's part of d gdot / dy = -(6 pi / (A sigma_P)) (dW_xy/dy - K^T V_h), with

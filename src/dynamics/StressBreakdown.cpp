@@ -37,6 +37,16 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
       out.perParticle[g.j] += (g.aj / (g.ai + g.aj)) * W;
     }
   }
+  SymTensor2 repulsionSum;
+  if (const auto& repulsion = model.repulsion()) {
+    for (const PairGeometry& g : e.pairs) {
+      if (!repulsion->acts(g)) continue;
+      const SymTensor2 W = repulsion->stresslet(g);
+      repulsionSum += W;
+      out.perParticle[g.i] += (g.ai / (g.ai + g.aj)) * W;
+      out.perParticle[g.j] += (g.aj / (g.ai + g.aj)) * W;
+    }
+  }
   if (const auto& lub = model.lubrication()) {
     const auto& coefficients = model.pairCoefficients();
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
@@ -56,7 +66,9 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
   out.contact = inv * contactSum;
   out.lubrication = inv * (stressletContact + gdot * stressletUnit);
   out.solvent = (2 * gdot) * unitShearRate();
+  out.repulsion = inv * repulsionSum;
   out.rateIndependent = inv * (contactSum + stressletContact);
+  if (model.repulsion()) out.rateIndependent += out.repulsion;
   out.unitRate = inv * stressletUnit + 2.0 * unitShearRate();
   out.total = out.rateIndependent + gdot * out.unitRate;
   return out;

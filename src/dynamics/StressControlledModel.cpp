@@ -27,7 +27,12 @@ StressControlledModel::StressControlledModel(Scene scene)
     if (!scene_.contact) throw InputError("friction needs contacts");
     friction_.emplace(*scene_.friction, scene_.ly);
   }
-  const Real range = lubrication_ ? lubrication_->parameters().cutoff : 0;
+  if (scene_.repulsion) repulsion_.emplace(*scene_.repulsion);
+  Real range = lubrication_ ? lubrication_->parameters().cutoff : 0;
+  // The list's range is in units of a pair's mean radius, the repulsion's is a gap in a: divided by
+  // the smallest radius it covers every pair.
+  if (repulsion_)
+    range = std::max(range, repulsion_->range() / *std::min_element(scene_.radius.begin(), scene_.radius.end()));
   pairList_ = std::make_unique<NeighbourList>(box_, scene_.radius, range, scene_.skin);
   layout_.particles = static_cast<Index>(scene_.radius.size());
 }
@@ -142,7 +147,8 @@ const Evaluation& StressControlledModel::evaluate(const Real* y) {
 // forcing, both velocity solves, gdot from the imposed stress, then the state rates.
 void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   readState(y, e);
-  const Real contactW = addContactForces(y, e);
+  Real contactW = addContactForces(y, e);
+  if (repulsion_) contactW += addRepulsionForces(e);
   const Real strainStressletXY = addStrainForcing(e);
   solveVelocities(e);
   controlStress(e, contactW, strainStressletXY);
@@ -193,6 +199,19 @@ Real StressControlledModel::addContactForces(const Real* y, Evaluation& e) const
     contactW += sym(g.r, F).xy;
   }
   return contactW;
+}
+
+// The repulsion's forces, rate independent as well, added to e.contactForce; returns their W_xy.
+Real StressControlledModel::addRepulsionForces(Evaluation& e) const {
+  Real W = 0;
+  for (const PairGeometry& g : e.pairs) {
+    if (!repulsion_->acts(g)) continue;
+    const Vec2 F = repulsion_->forceOnI(g);
+    e.contactForce.segment<2>(3 * g.i) += Eigen::Vector2d(F.x, F.y);
+    e.contactForce.segment<2>(3 * g.j) -= Eigen::Vector2d(F.x, F.y);
+    W += repulsion_->stresslet(g).xy;
+  }
+  return W;
 }
 
 // Unit-rate strain forcing R_FE:E_hat into e.strainForcing; returns the strain part of the

@@ -14,7 +14,7 @@ struct Evaluation {
   Real strain = 0;
   std::vector<PairGeometry> pairs;  // aligned with the pair list
 
-  Eigen::VectorXd contactForce;     // F_c: forces and torques of the contacts (rate independent)
+  Eigen::VectorXd contactForce;     // F_c: forces and torques of the contacts and the repulsion (rate independent)
   Eigen::VectorXd strainForcing;    // R_FE : E_hat (unit rate)
   Eigen::VectorXd velocityContact;  // V_c = R^-1 F_c
   Eigen::VectorXd velocityUnitRate; // V_h = R^-1 R_FE:E_hat
@@ -22,7 +22,7 @@ struct Evaluation {
   Eigen::VectorXd rates;            // dy/dt
 
   Real imposedStress = 0;
-  Real contactStressXY = 0;          // (6 pi / A) sum of W_xy over contacts, in sigma0
+  Real contactStressXY = 0;          // (6 pi / A) sum of W_xy over contacts and repulsion, in sigma0
   Real rateIndependentStressXY = 0;  // sigma_I
   Real unitRateStressXY = 0;         // sigma_P (>= 1: includes the solvent)
   Real shearRate = 0;                // gdot

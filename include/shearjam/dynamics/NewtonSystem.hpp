@@ -64,6 +64,8 @@ class NewtonSystem {
   };
   // The steps of linearise.
   void freezeHydrodynamics(const StressControlledModel& model, const Evaluation& e, long patternVersion);
+  void contactPart(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g, ContactBlock& b,
+                   Vec2& force) const;
   ContactBlock contactBlock(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g,
                             Index slot, Vec2& force) const;
   void addRateGradient(const StateLayout& L, const Evaluation& e, const PairGeometry& g, const ContactBlock& b,

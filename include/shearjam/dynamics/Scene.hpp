@@ -7,6 +7,7 @@
 #include "shearjam/geometry/NeighbourList.hpp"
 #include "shearjam/physics/Lubrication.hpp"
 #include "shearjam/physics/NormalContact.hpp"
+#include "shearjam/physics/Repulsion.hpp"
 #include "shearjam/physics/TangentialSpring.hpp"
 
 namespace shearjam {
@@ -17,6 +18,7 @@ struct Scene {
   std::optional<LubricationParameters> lubrication;
   std::optional<NormalContactParameters> contact;
   std::optional<TangentialSpringParameters> friction;  // needs contact; absent means mu = 0
+  std::optional<RepulsionParameters> repulsion;
   Real skin = declaredDefault(pairListParameters(), "system", "skin");  // pair-list skin, in a
 };
 

@@ -96,6 +96,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   const std::optional<Lubrication>& lubrication() const { return lubrication_; }
   const std::optional<NormalContact>& contact() const { return contact_; }
   const std::optional<TangentialSpring>& friction() const { return friction_; }
+  const std::optional<Repulsion>& repulsion() const { return repulsion_; }
   const std::vector<ResistanceCoefficients>& pairCoefficients() const { return coefficients_; }
   SpringMode springMode(Index slot) const { return modes_.empty() ? SpringMode::Stick : modes_[slot]; }
   // Spring value of listed pair k at y (0 without friction or without a slot).
@@ -112,6 +113,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   // The steps of computeEvaluation, in order.
   void readState(const Real* y, Evaluation& e) const;
   Real addContactForces(const Real* y, Evaluation& e) const;
+  Real addRepulsionForces(Evaluation& e) const;
   Real addStrainForcing(Evaluation& e) const;
   void solveVelocities(Evaluation& e);
   void controlStress(Evaluation& e, Real contactW, Real strainStressletXY) const;
@@ -123,6 +125,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   std::optional<Lubrication> lubrication_;
   std::optional<NormalContact> contact_;
   std::optional<TangentialSpring> friction_;
+  std::optional<Repulsion> repulsion_;
   std::unique_ptr<NeighbourList> pairList_;
   SpringSlots slots_;
   std::vector<SpringMode> modes_;  // per slot, finite mu only
