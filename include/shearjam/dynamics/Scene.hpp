@@ -4,8 +4,10 @@
 #include <optional>
 #include <vector>
 
+#include "shearjam/geometry/NeighbourList.hpp"
 #include "shearjam/physics/Lubrication.hpp"
 #include "shearjam/physics/NormalContact.hpp"
+#include "shearjam/physics/Repulsion.hpp"
 #include "shearjam/physics/TangentialSpring.hpp"
 
 namespace shearjam {
@@ -16,7 +18,8 @@ struct Scene {
   std::optional<LubricationParameters> lubrication;
   std::optional<NormalContactParameters> contact;
   std::optional<TangentialSpringParameters> friction;  // needs contact; absent means mu = 0
-  Real skin = 0.5;                                     // pair-list skin, in a
+  std::optional<RepulsionParameters> repulsion;
+  Real skin = declaredDefault(pairListParameters(), "system", "skin");  // pair-list skin, in a
 };
 
 }  // namespace shearjam
