@@ -339,6 +339,19 @@ Real StressControlledModel::displacementRate(const Real* y, const Real* ydot) co
   return rate;
 }
 
+std::string StressControlledModel::describeComponent(Index i) const {
+  if (i == layout_.strain()) return "strain";
+  if (i < 3 * layout_.particles) {
+    static const char* const names[] = {"x", "y", "angle"};
+    return std::string(names[i % 3]) + " of particle " + std::to_string(i / 3);
+  }
+  const Index slot = i - 3 * layout_.particles;
+  const PairIndex owner = slots_.owner(slot);
+  if (owner.i < 0) return "spring slot " + std::to_string(slot) + " (free)";
+  return "spring slot " + std::to_string(slot) + " (pair " + std::to_string(owner.i) + "-" + std::to_string(owner.j) +
+         (modes_.empty() ? "" : springMode(slot) == SpringMode::Slide ? ", sliding" : ", sticking") + ")";
+}
+
 Index StressControlledModel::numRoots() const {
   const bool springRoots = friction_ && friction_->finiteFriction();
   return RootIndex::firstSpring + (springRoots ? 2 * layout_.springCapacity : 0);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -146,6 +147,25 @@ struct CvodeIntegrator::Impl {
     applyMaxStep();
   }
 
+  // Which component dominated the weighted local error estimate of the failed step: where the
+  // error test (or the Newton iteration) could not be satisfied.
+  std::string largestLocalError() const {
+    detail::NVectorHandle errors(N_VClone(y.get())), weights(N_VClone(y.get()));
+    if (!errors || !weights || CVodeGetEstLocalErrors(cvode.get(), errors.get()) < 0 ||
+        CVodeGetErrWeights(cvode.get(), weights.get()) < 0)
+      return "no local error estimate";
+    const Real* e = N_VGetArrayPointer(errors.get());
+    const Real* w = N_VGetArrayPointer(weights.get());
+    Index worst = 0;
+    for (Index i = 1; i < n; ++i)
+      if (std::abs(e[i] * w[i]) > std::abs(e[worst] * w[worst])) worst = i;
+    std::ostringstream text;
+    text.precision(3);
+    text << "largest weighted local error " << std::abs(e[worst] * w[worst]) << " in "
+         << ode.describeComponent(worst) << " (estimate " << e[worst] << ", tolerance " << 1 / w[worst] << ")";
+    return text.str();
+  }
+
   [[noreturn]] void throwStepFailure(int flag) const {
     Real tn = t, hLast = 0, hNext = 0;
     CVodeGetCurrentTime(cvode.get(), &tn);
@@ -156,6 +176,7 @@ struct CvodeIntegrator::Impl {
     text << "CVODE failed at t = " << tn << " (last step size " << hLast << ", attempted "
          << hNext << "): " << flagName(flag);
     if (!callbacks.cvodeError.empty()) text << ": " << callbacks.cvodeError;
+    if (flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE) text << "; " << largestLocalError();
     // A fatal callback failure is the cause; a recoverable one only made CVODE cut the step.
     if (!callbacks.callbackFailure.empty())
       text << (callbacks.callbackFailureFatal ? "; caused by " : "; last recoverable failure: ")

@@ -65,6 +65,8 @@ class StressControlledModel final : public integrate::OdeSystem {
   void roots(Real t, const Real* y, Real* g) override;
   std::vector<int> rootDirections() const override;
   integrate::StepRequest afterStep(Real t, const Real* y) override;
+  // "y of particle 12", "spring slot 7 (pair 3-19, sliding)", "strain".
+  std::string describeComponent(Index i) const override;
 
   // Apply the stick/slip switches of the roots found at y. Returns true when a mode changed: y is
   // then edited (a spring that starts sliding is put exactly on the cone, one that sticks again

@@ -4,6 +4,7 @@
 // (right-hand side, Newton linear system, roots), plus error weights and a per-step hook.
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "shearjam/core/Types.hpp"
@@ -58,6 +59,9 @@ class OdeSystem {
 
   // Called after every accepted internal step with the new state.
   virtual StepRequest afterStep(Real /*t*/, const Real* /*y*/) { return {}; }
+
+  // What state component i is, for failure diagnostics ("x of particle 12").
+  virtual std::string describeComponent(Index i) const { return "component " + std::to_string(i); }
 };
 
 }  // namespace shearjam::integrate
