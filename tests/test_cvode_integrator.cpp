@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -403,6 +404,31 @@ TEST(CvodeIntegratorTest, PersistentRecoverableRootFailureEndsTheRunPromptly) {
     EXPECT_NE(std::string(e.what()).find("CV_RTFUNC_FAIL"), std::string::npos) << e.what();
   }
   EXPECT_LT(calls, 200);  // a few retries, not a creep towards t = 0.5
+}
+
+// A right-hand side that jumps just after the step's start (a spring leaving contact switches to
+// its fast relaxation): CVODE must shrink the step by many orders of magnitude to cross the jump
+// at a tight tolerance, a factor 5-10 per error-test failure. CVODE's own limit of 7 failures per
+// step is not enough for this one; the project's default is.
+TEST(CvodeIntegratorTest, ARightHandSideJumpNeedsMoreErrorTestFailuresThanCvodesDefault) {
+  auto runWith = [](int maxErrorTestFailures) {
+    ScalarSystem jump;
+    jump.lambda = 0;
+    jump.beforeRhs = [&jump](Real t) { jump.source = t < 0.5 ? 1.0 : 1e6; };
+    IntegratorSettings s = withRtol(1e-8);
+    s.maxErrorTestFailures = maxErrorTestFailures;
+    CvodeIntegrator integrator(jump, s);
+    const Real y0 = 0;
+    integrator.initialize(0, &y0);
+    // Arrive just before the jump with the history of the smooth part, as a step that ends just
+    // before a contact opens does: every step from there crosses the jump, so it cannot creep up.
+    runTo(integrator, 0.5 - 1e-12);
+    runTo(integrator, 0.5 + 1e-6);
+    return integrator.state()[0];
+  };
+  EXPECT_THROW(runWith(7), shearjam::NumericalError);
+  const Real y = runWith(IntegratorSettings{}.maxErrorTestFailures);
+  EXPECT_NEAR(y, 0.5 + 1e6 * 1e-6, 1e-4);
 }
 
 TEST(CvodeIntegratorTest, AfterStepMaxStepIsHonoured) {

@@ -45,9 +45,14 @@ struct IntegratorSettings {
   Real initialStep = 0;
   // Newton iterations per nonlinear solve (CVODE's own default is 3).
   int maxNonlinearIterations = static_cast<int>(integratorDefault("max_nonlinear_iterations"));
-  // Nonlinear-solver failures and error-test failures allowed within one step (CVODE's defaults).
+  // Nonlinear-solver failures (CVODE's default 10) and error-test failures (CVODE's default 7)
+  // allowed within one step. A spring that leaves contact switches its rate from v_t to the fast
+  // relaxation -s/tau (tau = 1e-3 t0), a jump of ~1000 |s| that the step must shrink below
+  // rtol * scale / jump to cross: at rtol 1e-7 that took more than 7 failures (CV_ERR_FAILURE at
+  // h = 3e-7 from 0.043, N = 250, phi = 0.80, seed 5); 20 let it through. A step that passes
+  // within 7 is unchanged by the larger limit.
   int maxConvergenceFailures = 10;
-  int maxErrorTestFailures = 7;
+  int maxErrorTestFailures = 20;
   // Relative change of gamma = h * beta_0 beyond which CVODE refactorises the Newton matrix
   // (CVODE's default 0.3). Between refactorisations CVODE rescales the correction by the gamma
   // ratio, so a larger value trades Newton iterations for factorisations.
