@@ -12,6 +12,7 @@
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/integrate/CvodeIntegrator.hpp"
+#include "ScalarOde.hpp"
 #include "shearjam/linalg/KluSolver.hpp"
 
 namespace {
@@ -23,48 +24,7 @@ using shearjam::integrate::IntegratorSettings;
 using shearjam::integrate::OdeSystem;
 using shearjam::integrate::StepRequest;
 using Status = CvodeIntegrator::StepStatus;
-
-// y' = lambda y + source, with optional scripted roots, failures and step requests. The Newton
-// matrix is the scalar 1 - gamma lambda.
-class ScalarSystem : public OdeSystem {
- public:
-  Real lambda = 0, source = 0, atol = 1e-14;
-  std::vector<std::function<Real(Real, Real)>> rootFunctions;
-  std::vector<int> directions;                       // empty: both directions
-  std::function<void(Real t)> beforeRhs;             // may throw
-  std::function<void()> beforeNewtonSolve;           // may throw
-  std::function<StepRequest(Real t, Real y)> onStep;  // afterStep
-  long rhsCalls = 0;
-
-  Index size() const override { return 1; }
-  void rhs(Real t, const Real* y, Real* ydot) override {
-    ++rhsCalls;
-    if (beforeRhs) beforeRhs(t);
-    ydot[0] = lambda * y[0] + source;
-  }
-  bool newtonSetup(Real, const Real*, Real gamma, bool) override {
-    gamma_ = gamma;
-    return true;  // the Jacobian is constant, hence always current
-  }
-  void newtonSolve(Real* b) override {
-    if (beforeNewtonSolve) beforeNewtonSolve();
-    b[0] /= 1 - gamma_ * lambda;
-  }
-  void errorWeights(const Real* y, Real rtol, Real* w) const override {
-    w[0] = 1 / (rtol * std::abs(y[0]) + atol);
-  }
-  Index numRoots() const override { return static_cast<Index>(rootFunctions.size()); }
-  void roots(Real t, const Real* y, Real* g) override {
-    for (std::size_t k = 0; k < rootFunctions.size(); ++k) g[k] = rootFunctions[k](t, y[0]);
-  }
-  std::vector<int> rootDirections() const override {
-    return directions.empty() ? std::vector<int>(rootFunctions.size(), 0) : directions;
-  }
-  StepRequest afterStep(Real t, const Real* y) override { return onStep ? onStep(t, y[0]) : StepRequest{}; }
-
- private:
-  Real gamma_ = 0;
-};
+using shearjam::testing::ScalarSystem;
 
 IntegratorSettings withRtol(Real rtol) {
   IntegratorSettings s;
@@ -341,6 +301,16 @@ TEST(CvodeIntegratorTest, FatalNewtonSolveErrorThrowsNumericalError) {
   }
 }
 
+// Runs to tEnd and expects a NumericalError whose message names every one of `words`.
+void expectFailureNaming(CvodeIntegrator& integrator, Real tEnd, const std::vector<std::string>& words) {
+  try {
+    runTo(integrator, tEnd);
+    FAIL() << "no exception";
+  } catch (const shearjam::NumericalError& e) {
+    for (const std::string& w : words) EXPECT_NE(std::string(e.what()).find(w), std::string::npos) << e.what();
+  }
+}
+
 TEST(CvodeIntegratorTest, PersistentRecoverableErrorEventuallyFails) {
   ScalarSystem decay;
   decay.lambda = -1;
@@ -350,12 +320,7 @@ TEST(CvodeIntegratorTest, PersistentRecoverableErrorEventuallyFails) {
   CvodeIntegrator integrator(decay, withRtol(1e-6));
   const Real y0 = 1;
   integrator.initialize(0, &y0);
-  try {
-    runTo(integrator, 1.0);
-    FAIL() << "no exception";
-  } catch (const shearjam::NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("always too large"), std::string::npos) << e.what();
-  }
+  expectFailureNaming(integrator, 1.0, {"always too large"});
 }
 
 // CVODE treats any failure of a root function as fatal. A recoverable one (the model could not be
@@ -396,13 +361,7 @@ TEST(CvodeIntegratorTest, PersistentRecoverableRootFailureEndsTheRunPromptly) {
   CvodeIntegrator integrator(decay, withRtol(1e-6));
   const Real y0 = 1;
   integrator.initialize(0, &y0);
-  try {
-    runTo(integrator, 1.0);
-    FAIL() << "no exception";
-  } catch (const shearjam::NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("always too large"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("CV_RTFUNC_FAIL"), std::string::npos) << e.what();
-  }
+  expectFailureNaming(integrator, 1.0, {"always too large", "CV_RTFUNC_FAIL"});
   EXPECT_LT(calls, 200);  // a few retries, not a creep towards t = 0.5
 }
 

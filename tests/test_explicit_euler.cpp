@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "ScalarOde.hpp"
 #include "UserCaseRun.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/integrate/ExplicitEulerIntegrator.hpp"
@@ -22,28 +23,8 @@ using shearjam::integrate::OdeSystem;
 using shearjam::integrate::StepRequest;
 using shearjam::integrate::StepStatus;
 
-// y' = lambda y + source, with optional roots and step requests (no Newton: Euler never asks).
-class ScalarSystem : public OdeSystem {
- public:
-  Real lambda = -1, source = 0;
-  std::vector<std::function<Real(Real, Real)>> rootFunctions;
-  std::vector<int> directions;
-  std::function<StepRequest(Real t, Real y)> onStep;
-
-  Index size() const override { return 1; }
-  void rhs(Real, const Real* y, Real* ydot) override { ydot[0] = lambda * y[0] + source; }
-  bool newtonSetup(Real, const Real*, Real, bool) override { ADD_FAILURE() << "Euler needs no Newton matrix"; return true; }
-  void newtonSolve(Real*) override { ADD_FAILURE() << "Euler needs no Newton solve"; }
-  void errorWeights(const Real*, Real, Real* w) const override { w[0] = 1; }
-  Index numRoots() const override { return static_cast<Index>(rootFunctions.size()); }
-  void roots(Real t, const Real* y, Real* g) override {
-    for (std::size_t k = 0; k < rootFunctions.size(); ++k) g[k] = rootFunctions[k](t, y[0]);
-  }
-  std::vector<int> rootDirections() const override {
-    return directions.empty() ? std::vector<int>(rootFunctions.size(), 0) : directions;
-  }
-  StepRequest afterStep(Real t, const Real* y) override { return onStep ? onStep(t, y[0]) : StepRequest{}; }
-};
+// Euler never asks for a Newton matrix: the shared scalar ODE's Newton callbacks stay unused.
+using shearjam::testing::ScalarSystem;
 
 IntegratorSettings withCap(Real cap) {
   IntegratorSettings s;
@@ -63,6 +44,7 @@ TEST(ExplicitEuler, FirstOrderInTheDisplacementCap) {
   std::vector<Real> errors;
   for (const Real cap : {1e-2, 5e-3, 2.5e-3}) {
     ScalarSystem ode;
+    ode.lambda = -1;
     ExplicitEulerIntegrator euler(ode, withCap(cap));
     const Real y0 = 1;
     euler.initialize(0, &y0);

@@ -93,32 +93,20 @@ TEST(Stability, CrystalWithEveryParticleTouchingAtFivePercentOverlap) {
   expectBounded(o, 0.06);
 }
 
-TEST(Stability, HundredTimesStifferContacts) {
+TEST(Stability, HundredAndThousandTimesStifferContacts) {
   // Above isotropic jamming the contacts are loaded from the start (0.027 a overlaps), so the stiff
   // springs act from the first step; a contact-free start under shear barely forms contacts in a
   // short stage. Three stages: reversal included.
-  const Outcome o = runHardCase({"system.area_fraction=0.86", "contact.normal_stiffness=15000",
-                                 "protocol.max_strain=0.5"});
-  ASSERT_EQ(o.result.stages.size(), 3u);
-  for (const StageResult& s : o.result.stages) {
-    EXPECT_TRUE(s.jammed());
-    EXPECT_GT(s.Z, 4);  // a loaded network held it (measured 4.22)
+  for (const char* stiffness : {"contact.normal_stiffness=15000", "contact.normal_stiffness=150000"}) {
+    SCOPED_TRACE(stiffness);
+    const Outcome o = runHardCase({"system.area_fraction=0.86", stiffness, "protocol.max_strain=0.5"});
+    ASSERT_EQ(o.result.stages.size(), 3u);
+    for (const StageResult& s : o.result.stages) {
+      EXPECT_TRUE(s.jammed());
+      EXPECT_GT(s.Z, 4);  // a loaded network held it (measured 4.22)
+    }
+    expectBounded(o, 0.03);
   }
-  expectBounded(o, 0.03);
-}
-
-TEST(Stability, ThousandTimesStifferContacts) {
-  // Above isotropic jamming the contacts are loaded from the start (0.027 a overlaps), so the stiff
-  // springs act from the first step; a contact-free start under shear barely forms contacts in a
-  // short stage. Three stages: reversal included.
-  const Outcome o = runHardCase({"system.area_fraction=0.86", "contact.normal_stiffness=150000",
-                                 "protocol.max_strain=0.5"});
-  ASSERT_EQ(o.result.stages.size(), 3u);
-  for (const StageResult& s : o.result.stages) {
-    EXPECT_TRUE(s.jammed());
-    EXPECT_GT(s.Z, 4);  // a loaded network held it (measured 4.22)
-  }
-  expectBounded(o, 0.03);
 }
 
 TEST(Stability, SmallLubricationRegularisation) {
