@@ -89,13 +89,9 @@ Real smallestGap(const Packing& p) {
 std::string packingStateName(const Packing& p) { return p.contactFree ? "contact_free" : "minimum_overlap"; }
 
 std::vector<ParameterDecl> packingParameters() {
-  ParameterDecl relaxation;
-  relaxation.section = "system";
-  relaxation.key = "relaxation";
-  relaxation.type = ParamType::Choice;
-  relaxation.defaultValue = "fire";
-  relaxation.choices = {"fire", "brownian"};
-  relaxation.help = "how the random placement is relaxed: FIRE or Brownian-like steps (model.md §8; fire is cheaper)";
+  const ParameterDecl relaxation = choiceParameter(
+      "system", "relaxation", "fire", {"fire", "brownian"},
+      "how the random placement is relaxed: FIRE or Brownian-like steps (model.md §8; fire is cheaper)");
   return {integerParameter("system", "particles", "128", 2, 1e7, "number of discs (N_small/N_large = size_ratio^2)"),
           realParameter("system", "area_fraction", "", "0.77", 0, 0.95, "phi = sum pi a_i^2 / (L_x L_y)", true),
           realParameter("system", "size_ratio", "a", "1.4", 1, 10, "radius of the large discs (small = 1)"),

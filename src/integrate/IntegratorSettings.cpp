@@ -3,14 +3,10 @@
 namespace shearjam::integrate {
 
 std::vector<ParameterDecl> integratorParameters() {
-  ParameterDecl method;
-  method.section = "integrator";
-  method.key = "method";
-  method.type = ParamType::Choice;
-  method.defaultValue = "bdf";
-  method.choices = {"bdf", "explicit_euler"};
-  method.help = "bdf: CVODE's adaptive BDF with Newton (KLU); explicit_euler: forward Euler with the step "
-                "capped by max_displacement, the paper's scheme, kept as a baseline (the tolerance keys do not apply)";
+  const ParameterDecl method = choiceParameter(
+      "integrator", "method", "bdf", {"bdf", "explicit_euler"},
+      "bdf: CVODE's adaptive BDF with Newton (KLU); explicit_euler: forward Euler with the step capped by "
+      "max_displacement, the paper's scheme, kept as a baseline (the tolerance keys do not apply)");
   return {method,
           realParameter("integrator", "max_displacement", "a", "1e-3", 0, 1,
                         "explicit_euler: largest relative displacement per step (non-affine motion, springs, "

@@ -53,6 +53,18 @@ inline ParameterDecl realParameter(std::string section, std::string key, std::st
   return d;
 }
 
+inline ParameterDecl choiceParameter(std::string section, std::string key, std::string defaultValue,
+                                     std::vector<std::string> choices, std::string help) {
+  ParameterDecl d;
+  d.section = std::move(section);
+  d.key = std::move(key);
+  d.type = ParamType::Choice;
+  d.defaultValue = std::move(defaultValue);
+  d.choices = std::move(choices);
+  d.help = std::move(help);
+  return d;
+}
+
 inline ParameterDecl integerParameter(std::string section, std::string key, std::string defaultValue, double min,
                                       double max, std::string help) {
   ParameterDecl d = realParameter(std::move(section), std::move(key), "", std::move(defaultValue), min, max,
