@@ -103,7 +103,7 @@ void ShearProtocol::fillStageResult(StageResult& r, const Sample& s) const {
   r.unconfirmedJams = position_.jam.unconfirmed;
 }
 
-std::optional<StageResult> ShearProtocol::runStage(integrate::Stepper& integrator, bool fresh) {
+StageResult ShearProtocol::startStage(integrate::Stepper& integrator, bool fresh) {
   const Real stress = plan_.stresses[position_.stage];
   model_.setImposedStress(stress);
   RootSettings& roots = model_.rootSettings();
@@ -117,10 +117,6 @@ std::optional<StageResult> ShearProtocol::runStage(integrate::Stepper& integrato
   else
     integrator.restart(position_.time, position_.state.data());
 
-  auto isJammed = [&](const Evaluation& e) {
-    return e.maxNonaffineVelocity < plan_.velocityThreshold && std::abs(e.shearRate) < plan_.rateThreshold;
-  };
-  const Index strainIndex = model_.layout().strain();
   StageResult r;
   r.stress = stress;
   r.steps = position_.stageSteps;
@@ -130,85 +126,111 @@ std::optional<StageResult> ShearProtocol::runStage(integrate::Stepper& integrato
     for (auto* o : observers_) o->onSample(first);
     position_.stageStarted = true;
   }
-  const Real tStop = position_.stageStartTime + plan_.maxStageTime;
-  bool ended = false;
-  while (!ended) {
-    if (counters().steps >= plan_.maxSteps)
-      throw NumericalError("the step budget of " + std::to_string(plan_.maxSteps) +
-                           " integrator steps (integrator.max_steps) is used up at t = " +
-                           std::to_string(position_.time));
-    const integrate::StepResult step = integrator.step(tStop);
-    ++r.steps;
-    ++position_.steps;
-    position_.stageSteps = r.steps;
-    position_.time = step.t;
-    position_.state.assign(integrator.state(), integrator.state() + model_.size());
-    const Evaluation& e = model_.evaluate(position_.state.data());
-    const Real stageStrain = e.strain - position_.stageStartStrain;
-    for (auto* o : observers_) o->onStep(position_.stage, step.t, stageStrain, e.shearRate, r.steps);
+  return r;
+}
 
-    bool candidate = false;
-    if (step.status == integrate::StepStatus::Root) {
-      const auto& found = step.rootsFound;
-      if (found[RootIndex::jammed] != 0) {
-        candidate = true;
-      } else if (found[RootIndex::strainLimit] != 0) {
-        r.end = StageEnd::StrainLimit;
-        ended = true;
-      } else {
-        std::vector<Real> edited = position_.state;
-        if (model_.applySpringRoots(found, edited)) {
-          position_.state = edited;
-          integrator.restart(step.t, edited.data());
-        }
+integrate::StepResult ShearProtocol::takeStep(integrate::Stepper& integrator, Real tStop, StageResult& r) {
+  if (counters().steps >= plan_.maxSteps)
+    throw NumericalError("the step budget of " + std::to_string(plan_.maxSteps) +
+                         " integrator steps (integrator.max_steps) is used up at t = " +
+                         std::to_string(position_.time));
+  const integrate::StepResult step = integrator.step(tStop);
+  ++r.steps;
+  ++position_.steps;
+  position_.stageSteps = r.steps;
+  position_.time = step.t;
+  position_.state.assign(integrator.state(), integrator.state() + model_.size());
+  const Evaluation& e = model_.evaluate(position_.state.data());
+  const Real stageStrain = e.strain - position_.stageStartStrain;
+  for (auto* o : observers_) o->onStep(position_.stage, step.t, stageStrain, e.shearRate, r.steps);
+  return step;
+}
+
+bool ShearProtocol::handleStepEvents(integrate::Stepper& integrator, const integrate::StepResult& step,
+                                     StageResult& r) {
+  bool ended = false;
+  bool candidate = false;
+  if (step.status == integrate::StepStatus::Root) {
+    const auto& found = step.rootsFound;
+    if (found[RootIndex::jammed] != 0) {
+      candidate = true;
+    } else if (found[RootIndex::strainLimit] != 0) {
+      r.end = StageEnd::StrainLimit;
+      ended = true;
+    } else {
+      std::vector<Real> edited = position_.state;
+      if (model_.applySpringRoots(found, edited)) {
+        position_.state = edited;
+        integrator.restart(step.t, edited.data());
       }
-    } else if (step.status == integrate::StepStatus::StopTime) {
-      r.end = StageEnd::TimeLimit;
+    }
+  } else if (step.status == integrate::StepStatus::StopTime) {
+    r.end = StageEnd::TimeLimit;
+    ended = true;
+  }
+  // A located jam, or a stage that starts in (or slips into) a jammed state without a sign change
+  // of the root, is confirmed over a window before the stage ends (JamConfirmation.hpp).
+  if (!ended) {
+    const Evaluation& e = model_.evaluate(position_.state.data());
+    const bool jammedNow =
+        e.maxNonaffineVelocity < plan_.velocityThreshold && std::abs(e.shearRate) < plan_.rateThreshold;
+    if (position_.jam.observe(plan_.jamConfirmationTime, step.t, jammedNow, candidate || jammedNow) ==
+        JamConfirmation::Verdict::Confirmed) {
+      r.end = StageEnd::Jammed;
       ended = true;
     }
-    // A located jam, or a stage that starts in (or slips into) a jammed state without a sign change
-    // of the root, is confirmed over a window before the stage ends (JamConfirmation.hpp).
-    if (!ended) {
-      const bool jammedNow = isJammed(model_.evaluate(position_.state.data()));
-      if (position_.jam.observe(plan_.jamConfirmationTime, step.t, jammedNow, candidate || jammedNow) == JamConfirmation::Verdict::Confirmed) {
-        r.end = StageEnd::Jammed;
-        ended = true;
-      }
-    }
-    if (!ended && model_.needsResize()) {
-      position_.state = model_.resizeState(position_.state);
-      integrator.initialize(position_.time, position_.state.data());
-    }
-    // Z_min needs the contact number after every step; the full sample (stresses) only when it is
-    // written out.
-    position_.Zmin = std::min(position_.Zmin, contactNumber(model_, model_.evaluate(position_.state.data())).Z);
-    const Real strainNow = position_.state[strainIndex] - position_.stageStartStrain;
-    const bool due = std::abs(strainNow - position_.lastSampleStrain) >= plan_.sampleStrain ||
-                     ++position_.stepsSinceSample >= plan_.sampleSteps;
-    if (due || ended) {
-      const Sample s = sampleAt(position_.state.data(), position_.time);
-      position_.lastSampleStrain = strainNow;
-      position_.stepsSinceSample = 0;
-      if (ended) fillStageResult(r, s);
-      for (auto* o : observers_) {
-        o->onSample(s);
-        if (ended) o->onStageEnd(s, r);
-      }
-    }
-    if (ended) break;
-    if (stopRequested_ && stopRequested_()) {
-      interrupted_ = r;
-      interrupted_.end = StageEnd::Interrupted;
-      fillStageResult(interrupted_, sampleAt(position_.state.data(), position_.time));
-      status_ = ProtocolStatus::Stopped;
-      return std::nullopt;
-    }
-    if (pauseEvery_ > 0 && position_.steps % pauseEvery_ == 0) {
-      status_ = ProtocolStatus::Paused;
-      return std::nullopt;
-    }
   }
-  return r;
+  if (!ended && model_.needsResize()) {
+    position_.state = model_.resizeState(position_.state);
+    integrator.initialize(position_.time, position_.state.data());
+  }
+  return ended;
+}
+
+void ShearProtocol::recordStep(StageResult& r, bool ended) {
+  // Z_min needs the contact number after every step; the full sample (stresses) only when it is
+  // written out.
+  position_.Zmin = std::min(position_.Zmin, contactNumber(model_, model_.evaluate(position_.state.data())).Z);
+  const Real strainNow = position_.state[model_.layout().strain()] - position_.stageStartStrain;
+  const bool due = std::abs(strainNow - position_.lastSampleStrain) >= plan_.sampleStrain ||
+                   ++position_.stepsSinceSample >= plan_.sampleSteps;
+  if (!due && !ended) return;
+  const Sample s = sampleAt(position_.state.data(), position_.time);
+  position_.lastSampleStrain = strainNow;
+  position_.stepsSinceSample = 0;
+  if (ended) fillStageResult(r, s);
+  for (auto* o : observers_) {
+    o->onSample(s);
+    if (ended) o->onStageEnd(s, r);
+  }
+}
+
+bool ShearProtocol::stopsOrPauses(const StageResult& r) {
+  if (stopRequested_ && stopRequested_()) {
+    interrupted_ = r;
+    interrupted_.end = StageEnd::Interrupted;
+    fillStageResult(interrupted_, sampleAt(position_.state.data(), position_.time));
+    status_ = ProtocolStatus::Stopped;
+    return true;
+  }
+  if (pauseEvery_ > 0 && position_.steps % pauseEvery_ == 0) {
+    status_ = ProtocolStatus::Paused;
+    return true;
+  }
+  return false;
+}
+
+std::optional<StageResult> ShearProtocol::runStage(integrate::Stepper& integrator, bool fresh) {
+  StageResult r = startStage(integrator, fresh);
+  const Real tStop = position_.stageStartTime + plan_.maxStageTime;
+  while (true) {
+    const integrate::StepResult step = takeStep(integrator, tStop, r);
+    const bool ended = handleStepEvents(integrator, step, r);
+    recordStep(r, ended);
+    if (ended) return r;
+    // Stop and pause points are step boundaries: every sample of this step is delivered.
+    if (stopsOrPauses(r)) return std::nullopt;
+  }
 }
 
 }  // namespace shearjam

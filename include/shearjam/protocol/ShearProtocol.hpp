@@ -16,6 +16,7 @@ namespace shearjam {
 
 namespace integrate {
 class Stepper;
+struct StepResult;
 }
 
 struct StageResult {
@@ -111,6 +112,16 @@ class ShearProtocol {
  private:
   // nullopt when the stage pauses or stops before its end (status_ says which).
   std::optional<StageResult> runStage(integrate::Stepper& integrator, bool fresh);
+  // The steps of runStage: set the stage's stress and roots, (re)start the stepper, first sample;
+  StageResult startStage(integrate::Stepper& integrator, bool fresh);
+  // one accepted step with its bookkeeping;
+  integrate::StepResult takeStep(integrate::Stepper& integrator, Real tStop, StageResult& r);
+  // its roots, stop time, jam confirmation and state resize (true: the stage ended);
+  bool handleStepEvents(integrate::Stepper& integrator, const integrate::StepResult& step, StageResult& r);
+  // Z_min and the samples that are due;
+  void recordStep(StageResult& r, bool ended);
+  // a stop request or a pause point after the step (status_ says which).
+  bool stopsOrPauses(const StageResult& r);
   void fillStageResult(StageResult& r, const Sample& s) const;
   Sample sampleAt(const Real* y, Real t);
 
