@@ -74,7 +74,7 @@ class BlockCholesky {
  private:
   template <int Cols>
   void solveColumns(double* x, Index ld) const;
-  // The last steps of analyzePattern (the symbolic ones are free functions in the .cpp): the
+  // The last steps of analyzePattern (the symbolic ones are in src/linalg/BlockCholeskySymbolic.cpp): the
   // panels and statistics, where A's values load into them, and the update scatter maps.
   void layOutPanels(Ordering used);
   void mapLoads(const Eigen::SparseMatrix<double>& A, const std::vector<int>& pinv, const std::vector<int>& colSuper);
