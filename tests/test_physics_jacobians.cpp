@@ -212,6 +212,20 @@ Eigen::MatrixXd fdJacobian(std::vector<Real> y,
   return J;
 }
 
+// The blocks of a pair force F_i = -F_j that depends on r_ij alone (J = dF_i/dr_ij): dF_i/dx_j =
+// J = -dF_i/dx_i, dF_j/dx_i = J = -dF_j/dx_j, and d/dgamma through dr_ij/dgamma = -m L_y x_hat.
+void addCentralForceJacobian(Eigen::MatrixXd& K, const StateLayout& L, const PairGeometry& g,
+                             const Eigen::Matrix2d& J, Real ly) {
+  const Index ci[2] = {L.x(g.i), L.x(g.j)};
+  K.block<2, 2>(ci[0], ci[1]) += J;
+  K.block<2, 2>(ci[0], ci[0]) -= J;
+  K.block<2, 2>(ci[1], ci[1]) -= J;
+  K.block<2, 2>(ci[1], ci[0]) += J;
+  const Eigen::Vector2d dFi = -g.image * ly * J.col(0);
+  K.block<2, 1>(ci[0], L.strain()) += dFi;
+  K.block<2, 1>(ci[1], L.strain()) -= dFi;
+}
+
 // dF_c/dy assembled by hand from the pair laws: for each contact with J = d(F on i)/d(r_ij) (normal
 // plus spring), dF_i/dx_j = J = -dF_i/dx_i, and F_j = -F_i: dF_j/dx_i = J = -dF_j/dx_j; torques do not depend
 // on positions; d/ds from forceDerivative; d/dgamma through r_ij's image shift, dr_ij/dgamma = -m L_y x_hat.
@@ -222,15 +236,7 @@ Eigen::MatrixXd handContactJacobian(const StressControlledModel& model, const Ev
   if (const auto& repulsion = model.repulsion())
     for (const PairGeometry& g : e.pairs) {
       if (!repulsion->acts(g)) continue;
-      const Eigen::Matrix2d J = repulsion->forceJacobian(g);
-      const Index ci[2] = {L.x(g.i), L.x(g.j)};
-      K.block<2, 2>(ci[0], ci[1]) += J;
-      K.block<2, 2>(ci[0], ci[0]) -= J;
-      K.block<2, 2>(ci[1], ci[1]) -= J;
-      K.block<2, 2>(ci[1], ci[0]) += J;
-      const Eigen::Vector2d dFi = -g.image * model.box().ly() * J.col(0);
-      K.block<2, 1>(ci[0], L.strain()) += dFi;
-      K.block<2, 1>(ci[1], L.strain()) -= dFi;
+      addCentralForceJacobian(K, L, g, repulsion->forceJacobian(g), model.box().ly());
     }
   const auto& slotOf = model.springSlots().slotOf();
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
@@ -253,13 +259,7 @@ Eigen::MatrixXd handContactJacobian(const StressControlledModel& model, const Ev
         K(ci[p] + 2, L.strain()) += a[p] * dT(0) * (-g.image * model.box().ly());
       }
     }
-    K.block<2, 2>(ci[0], ci[1]) += J;
-    K.block<2, 2>(ci[0], ci[0]) -= J;
-    K.block<2, 2>(ci[1], ci[1]) -= J;
-    K.block<2, 2>(ci[1], ci[0]) += J;
-    const Eigen::Vector2d dFi = -g.image * model.box().ly() * J.col(0);
-    K.block<2, 1>(ci[0], L.strain()) += dFi;
-    K.block<2, 1>(ci[1], L.strain()) -= dFi;
+    addCentralForceJacobian(K, L, g, J, model.box().ly());
     if (slot >= 0) {
       const PairVector d = model.friction()->forceDerivative(g);
       K.block<3, 1>(3 * g.i, L.spring(slot)) += d.head<3>();

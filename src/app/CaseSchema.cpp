@@ -49,22 +49,20 @@ io::Schema build() {
   }
   for (const auto& d : pairListParameters()) s.add(d);
 
-  for (const char* effect : {"lubrication", "contact"}) {
+  // The on/off switches of the effects (friction, which also takes a value, follows).
+  struct EffectSwitch {
+    const char* key;
+    const char* defaultValue;
+    const char* what;
+  };
+  for (const EffectSwitch& e : {EffectSwitch{"lubrication", "on", "lubrication"}, EffectSwitch{"contact", "on", "contact"},
+                                EffectSwitch{"repulsion", "off", "the short-range repulsion between the surfaces"}}) {
     io::ParameterDecl d;
     d.section = "effects";
-    d.key = effect;
+    d.key = e.key;
     d.type = ParamType::Boolean;
-    d.defaultValue = "on";
-    d.help = std::string("switch ") + effect + " on or off";
-    s.add(d);
-  }
-  {
-    io::ParameterDecl d;
-    d.section = "effects";
-    d.key = "repulsion";
-    d.type = ParamType::Boolean;
-    d.defaultValue = "off";
-    d.help = "switch the short-range repulsion between the surfaces on or off";
+    d.defaultValue = e.defaultValue;
+    d.help = std::string("switch ") + e.what + " on or off";
     s.add(d);
   }
   {
