@@ -39,6 +39,7 @@ RunSetup setupFromCase(const io::Case& c) {
     s.integrator.maxStep = c.real("integrator", "explicit_max_step");
   s.integrator.rtol = c.real("integrator", "rtol");
   s.integrator.maxOrder = static_cast<int>(c.integer("integrator", "max_order"));
+  s.integrator.newtonMatrix = integrate::newtonMatrixNamed(c.string("integrator", "newton_matrix"));
   s.integrator.maxNonlinearIterations = static_cast<int>(c.integer("integrator", "max_nonlinear_iterations"));
   s.integrator.deltaGammaMaxSetup = c.real("integrator", "delta_gamma_setup");
   s.integrator.setupFrequency = c.integer("integrator", "setup_frequency");

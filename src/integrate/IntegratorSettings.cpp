@@ -17,6 +17,10 @@ std::vector<ParameterDecl> integratorParameters() {
                         true),
           realParameter("integrator", "rtol", "", "1e-4", 1e-14, 0.1, "relative tolerance"),
           integerParameter("integrator", "max_order", "5", 1, 5, "largest BDF order"),
+          choiceParameter("integrator", "newton_matrix", "system", {"system", "finite_difference"},
+                          "bdf: system: the model's sparse Newton matrix (KLU); finite_difference: a dense Jacobian "
+                          "of the right-hand side by central differences, LU-factorised, to check the Newton "
+                          "matrix's approximations (small systems only: at most 4000 unknowns)"),
           integerParameter("integrator", "max_nonlinear_iterations", "6", 1, 50,
                            "Newton iterations per step before a failure"),
           realParameter("integrator", "delta_gamma_setup", "", "0.3", 0.01, 10,

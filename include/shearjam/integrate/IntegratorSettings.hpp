@@ -16,8 +16,19 @@ enum class Method {
   ExplicitEuler  // forward Euler with a displacement cap per step: the paper's scheme, a baseline
 };
 
+// Where the BDF route's Newton matrix comes from.
+enum class NewtonMatrix {
+  System,           // OdeSystem::newtonSetup / newtonSolve (the default)
+  FiniteDifference  // FiniteDifferenceNewton: a dense finite-difference Jacobian (verification)
+};
+
 // The case-file keys this component owns (see docs/case-file.md).
 std::vector<ParameterDecl> integratorParameters();
+
+// The Newton matrix named by a case file's [integrator] newton_matrix.
+inline NewtonMatrix newtonMatrixNamed(const std::string& name) {
+  return name == "finite_difference" ? NewtonMatrix::FiniteDifference : NewtonMatrix::System;
+}
 
 // The method named by a case file's [integrator] method.
 inline Method methodNamed(const std::string& name) { return name == "explicit_euler" ? Method::ExplicitEuler : Method::Bdf; }
@@ -35,6 +46,7 @@ struct IntegratorSettings {
   // BDF order limit (1..5). Order 2 is as cheap as 5 at rtol >= 1e-5 and more robust on the
   // non-smooth model; order 5 wins at tight tolerances (numerics.md, "Tolerances").
   int maxOrder = static_cast<int>(integratorDefault("max_order"));
+  NewtonMatrix newtonMatrix = newtonMatrixNamed(declaredDefaultText(integratorParameters(), "integrator", "newton_matrix"));
   // Step size bound for the whole run (0: none). OdeSystem::afterStep may tighten it per step.
   Real maxStep = 0;
   // Lower step size bound (0: none).
