@@ -4,7 +4,8 @@
 # strain G for variants of the model and of the Newton matrix, and prints the solver counters:
 # the Newton failures per accepted step say how often a step had to be retried with a smaller one.
 # Variants: the defaults; the dense finite-difference Newton matrix ([integrator] newton_matrix,
-# exact where the model's own matrix neglects dR/dy); a slow spring relaxation out of contact;
+# exact where the model's own matrix neglects dR/dy); more Newton iterations; a looser spring
+# tolerance; a slow spring relaxation out of contact;
 # a wider and no spring-engagement ramp; finite friction; no friction.
 # Usage: bench/newton_failures.sh [N] [phi] [rtol] [G] ["seeds"]   (defaults 128 0.77 1e-3 0.6 "1 2")
 set -euo pipefail
@@ -14,13 +15,15 @@ OUT=${KEEP:-$(mktemp -d)}
 declare -A VARIANT=(
   [defaults]=""
   [finite_difference_newton]="integrator.newton_matrix=finite_difference"
+  [newton_iterations_20]="integrator.max_nonlinear_iterations=20"
+  [spring_scale_10]="integrator.scale_spring=10"
   [relaxation_time_1]="friction.relaxation_time=1"
   [engagement_1e-2]="friction.engagement_overlap=1e-2"
   [engagement_0]="friction.engagement_overlap=0"
   [mu_0.5]="effects.friction=0.5"
   [mu_0]="effects.friction=off"
 )
-ORDER="defaults finite_difference_newton relaxation_time_1 engagement_1e-2 engagement_0 mu_0.5 mu_0"
+ORDER="defaults finite_difference_newton newton_iterations_20 spring_scale_10 relaxation_time_1 engagement_1e-2 engagement_0 mu_0.5 mu_0"
 printf "variant\tseed\tend\tstrain\tsteps\tnewton_failures\terror_test_failures\tnewton_failures_per_step\tjacobian_evals\trestarts\twall_s\n"
 for v in $ORDER; do
   for seed in $SEEDS; do
