@@ -1,13 +1,17 @@
 // shearjam sweep: the shipped smoke sweep expands into four runs, runs them on two workers and
 // aggregates one row per run and stage; a second call runs nothing; a run removed (as if the
-// sweep had been interrupted before it) is the only one run again; bad sweep files are refused
-// naming the file, [sweep] and the offending run before any work.
+// sweep had been interrupted before it) is the only one run again; a sweep stopped by Ctrl-C
+// resumes its interrupted runs; bad sweep files are refused naming the file, [sweep] and the
+// offending run before any work.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -101,10 +105,51 @@ TEST_F(Sweep, SmokeSweepRunsResumesAndAggregates) {
   // A run that never finished is run again, alone, and the table is whole again.
   fs::remove_all(dir_ / "out" / "runs" / table[2][column("name")]);
   ASSERT_EQ(shearjam("sweep --aggregate --out out"), 0) << err_;
-  EXPECT_NE(err_.find("3 runs done, 0 failed, 1 missing"), std::string::npos) << err_;
+  EXPECT_NE(err_.find("3 runs done, 0 failed, 0 interrupted, 1 missing"), std::string::npos) << err_;
   ASSERT_EQ(shearjam("sweep '" + smoke + "' --out out --jobs 2"), 0) << err_;
   EXPECT_NE(err_.find("4 runs, 1 to run"), std::string::npos) << err_;
   EXPECT_EQ(readTable(dir_ / "out" / "sweep.tsv"), table);
+}
+
+// Ctrl-C reaches the sweep and its workers (one process group): the worker's run writes a summary
+// marked interrupted and keeps its checkpoint. That run is not finished: the next call resumes it.
+TEST_F(Sweep, RunsInterruptedByCtrlCAreResumedNotSkipped) {
+  std::ofstream(dir_ / "one.ini") << "[sweep]\nparticles = 96\narea_fraction = 0.77\nset = protocol.stage=1\n"
+                                     "set = protocol.max_strain=0.6\nset = output.checkpoint_steps=5\n";
+  const fs::path run = dir_ / "out" / "runs" / "N96_phi0.77_muinf_seed1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    setpgid(0, 0);  // a process group of its own, as a shell gives a foreground job
+    if (chdir(dir_.c_str()) == 0) {
+      std::freopen("/dev/null", "w", stderr);
+      execl(SHEARJAM_BINARY, SHEARJAM_BINARY, "sweep", "one.ini", "--out", "out", static_cast<char*>(nullptr));
+    }
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (!fs::exists(run / "checkpoint.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(run / "checkpoint.json")) << "no checkpoint within 5 minutes";
+  kill(-pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  while (!fs::exists(run / "summary.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(run / "summary.json"));
+  ASSERT_TRUE(shearjam::io::parseJson(readFile(run / "summary.json")).value("interrupted", false))
+      << "the run finished before the interrupt: make it longer";
+
+  ASSERT_EQ(shearjam("sweep --aggregate --out out"), 0) << err_;
+  EXPECT_NE(err_.find("0 runs done, 0 failed, 1 interrupted, 0 missing"), std::string::npos) << err_;
+  EXPECT_EQ(readTable(dir_ / "out" / "sweep.tsv")[1][6], "interrupted");
+  ASSERT_EQ(shearjam("sweep one.ini --out out"), 0) << err_;
+  EXPECT_NE(err_.find("1 runs, 1 to run"), std::string::npos) << err_;
+  const shearjam::io::Json summary = shearjam::io::parseJson(readFile(run / "summary.json"));
+  EXPECT_FALSE(summary.value("interrupted", false));
+  EXPECT_NE(summary.at("stages")[0].at("end").get<std::string>(), "interrupted");
+  EXPECT_EQ(readTable(dir_ / "out" / "sweep.tsv")[1][6], "done");
 }
 
 TEST_F(Sweep, BadSweepFilesAreRefused) {

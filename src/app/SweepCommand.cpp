@@ -52,17 +52,29 @@ bool takeFlag(std::vector<std::string>& positional, const std::string& flag) {
   return true;
 }
 
-bool finished(const fs::path& run) { return fs::exists(run / "summary.json") || fs::exists(run / "failure.json"); }
+bool finished(const fs::path& run) {
+  const RunState state = runState(run);
+  return state == RunState::Done || state == RunState::Failed;
+}
 
 // One task, in this process: skipped when finished (a numerical failure would fail again),
 // resumed when a checkpoint is there, otherwise run afresh.
 int runTask(const fs::path& dir, const SweepTask& t) {
   const fs::path run = taskRun(dir, t);
-  if (fs::exists(run / "summary.json")) return 0;
-  if (fs::exists(run / "failure.json")) return 3;
+  const RunState state = runState(run);
+  if (state == RunState::Done) return 0;
+  if (state == RunState::Failed) return 3;
   if (fs::exists(run / "checkpoint.json") && fs::exists(run / "run.json"))
     return runCommand({"--resume", run.string(), "--quiet"});
   return runCommand({taskCase(dir, t).string(), "--out", run.string(), "--quiet"});
+}
+
+// sweep.tsv, and what it holds on stderr.
+SweepTableCounts writeAndReportTable(const fs::path& dir, const std::vector<SweepTask>& tasks) {
+  const SweepTableCounts n = writeSweepTable(dir, tasks);
+  std::fprintf(stderr, "%s: %d runs done, %d failed, %d interrupted, %d missing\n", (dir / "sweep.tsv").c_str(), n.done,
+               n.failed, n.interrupted, n.missing);
+  return n;
 }
 
 // A run whose case changed since its results were written must not be taken as finished.
@@ -100,8 +112,7 @@ int sweepCommand(const std::vector<std::string>& args) {
         throw InputError("sweep: --task " + std::to_string(*task) + ": the manifest has " + std::to_string(tasks.size()) + " tasks");
       return runTask(dir, tasks[*task]);
     }
-    const SweepTableCounts n = writeSweepTable(dir, tasks);
-    std::fprintf(stderr, "%s: %d runs done, %d failed, %d missing\n", (dir / "sweep.tsv").c_str(), n.done, n.failed, n.missing);
+    writeAndReportTable(dir, tasks);
     return 0;
   }
 
@@ -125,8 +136,7 @@ int sweepCommand(const std::vector<std::string>& args) {
     if (status[k] != 0)
       std::fprintf(stderr, "sweep: task %s ended with status %d (log in %s)\n", work[k].argv[3].c_str(), status[k],
                    work[k].log.c_str());
-  const SweepTableCounts n = writeSweepTable(dir, tasks);
-  std::fprintf(stderr, "%s: %d runs done, %d failed, %d missing\n", (dir / "sweep.tsv").c_str(), n.done, n.failed, n.missing);
+  const SweepTableCounts n = writeAndReportTable(dir, tasks);
   return n.done + n.failed == static_cast<int>(tasks.size()) ? 0 : 1;
 }
 

@@ -28,6 +28,13 @@ std::string cell(const io::Json& stage, const char* key) {
 
 }  // namespace
 
+RunState runState(const fs::path& run) {
+  if (fs::exists(run / "failure.json")) return RunState::Failed;
+  if (!fs::exists(run / "summary.json")) return RunState::Missing;
+  const io::Json summary = io::readJsonFile(run / "summary.json", "summary");
+  return summary.value("interrupted", false) ? RunState::Interrupted : RunState::Done;
+}
+
 SweepTableCounts writeSweepTable(const fs::path& dir, const std::vector<SweepTask>& tasks) {
   std::string text = "task\tname\tparticles\tarea_fraction\tfriction\tseed\tstatus\tstage";
   for (const char* c : kStageColumns) text += std::string("\t") + c;
@@ -37,7 +44,8 @@ SweepTableCounts writeSweepTable(const fs::path& dir, const std::vector<SweepTas
     const std::string lead = std::to_string(t.index) + "\t" + t.name + "\t" + t.particles + "\t" + t.areaFraction +
                              "\t" + t.friction + "\t" + t.seed + "\t";
     const fs::path run = taskRun(dir, t);
-    if (fs::exists(run / "summary.json")) {
+    const RunState state = runState(run);
+    if (state == RunState::Done) {
       ++counts.done;
       const io::Json summary = io::readJsonFile(run / "summary.json", "summary");
       const io::Json stages = io::readJsonFields((run / "summary.json").string(), [&] { return summary.at("stages"); });
@@ -48,9 +56,8 @@ SweepTableCounts writeSweepTable(const fs::path& dir, const std::vector<SweepTas
       }
       continue;
     }
-    const bool failed = fs::exists(run / "failure.json");
-    ++(failed ? counts.failed : counts.missing);
-    text += lead + (failed ? "failed" : "missing") + "\t";
+    ++(state == RunState::Failed ? counts.failed : state == RunState::Interrupted ? counts.interrupted : counts.missing);
+    text += lead + (state == RunState::Failed ? "failed" : state == RunState::Interrupted ? "interrupted" : "missing") + "\t";
     for (std::size_t k = 0; k < std::size(kStageColumns); ++k) text += "\t";
     text += "\n";
   }
