@@ -74,10 +74,11 @@ def sweep_rows(source):
 
 
 def by_run(rows):
-    """{task: {stage index: row}}."""
+    """{run name: {stage index: row}} (names, unlike task numbers, stay unique when the sweep.tsv
+    files of several sweeps are concatenated)."""
     runs = {}
     for r in rows:
-        runs.setdefault(r["task"], {})[int(r["stage"])] = r
+        runs.setdefault(r["name"], {})[int(r["stage"])] = r
     return runs
 
 
