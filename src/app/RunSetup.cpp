@@ -43,6 +43,7 @@ RunSetup setupFromCase(const io::Case& c) {
   s.integrator.maxNonlinearIterations = static_cast<int>(c.integer("integrator", "max_nonlinear_iterations"));
   s.integrator.deltaGammaMaxSetup = c.real("integrator", "delta_gamma_setup");
   s.integrator.setupFrequency = c.integer("integrator", "setup_frequency");
+  s.integrator.stepRatioAfterNewtonFailure = c.real("integrator", "step_ratio_after_newton_failure");
   s.tolerances.position = c.real("integrator", "scale_position");
   s.tolerances.spring = c.real("integrator", "scale_spring");
   s.tolerances.imageShift = c.real("integrator", "scale_image_shift");

@@ -131,6 +131,7 @@ struct CvodeIntegrator::Impl {
     check(CVodeSetMaxErrTestFails(mem, settings.maxErrorTestFailures), "CVodeSetMaxErrTestFails");
     check(CVodeSetDeltaGammaMaxLSetup(mem, settings.deltaGammaMaxSetup), "CVodeSetDeltaGammaMaxLSetup");
     check(CVodeSetLSetupFrequency(mem, settings.setupFrequency), "CVodeSetLSetupFrequency");
+    check(CVodeSetEtaConvFail(mem, settings.stepRatioAfterNewtonFailure), "CVodeSetEtaConvFail");
     // The linear system function must come after the solver: CVodeSetLinearSolver resets it.
     check(CVodeSetLinearSolver(mem, linearSolver.get(), placeholder.get()), "CVodeSetLinearSolver");
     check(CVodeSetLinSysFn(mem, detail::linearSystemCallback), "CVodeSetLinSysFn");

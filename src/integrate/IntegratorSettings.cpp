@@ -25,6 +25,9 @@ std::vector<ParameterDecl> integratorParameters() {
                            "Newton iterations per step before a failure"),
           realParameter("integrator", "delta_gamma_setup", "", "0.3", 0.01, 10,
                         "relative change of h*beta_0 that triggers a Newton-matrix refactorisation"),
+          realParameter("integrator", "step_ratio_after_newton_failure", "", "0.25", 0.05, 0.95,
+                        "bdf: the step is multiplied by this after a Newton convergence failure (CVODE's eta_cf, "
+                        "default 0.25); 0.5 took 30 % fewer steps in flowing mu = inf runs (docs/performance.md)"),
           integerParameter("integrator", "setup_frequency", "20", 1, 100000,
                            "steps between Newton-matrix refactorisations at most")};
 }

@@ -69,6 +69,10 @@ struct IntegratorSettings {
   // (CVODE's default 0.3). Between refactorisations CVODE rescales the correction by the gamma
   // ratio, so a larger value trades Newton iterations for factorisations.
   Real deltaGammaMaxSetup = integratorDefault("delta_gamma_setup");
+  // Step-size ratio after a Newton convergence failure (CVODE's eta_cf). Most failures of a
+  // frictional suspension are kinks crossed inside the step, not a step too large for Newton's
+  // convergence (docs/performance.md), so a milder cut than CVODE's 1/4 wastes fewer steps.
+  Real stepRatioAfterNewtonFailure = integratorDefault("step_ratio_after_newton_failure");
   // Steps between Newton-matrix refactorisations at most (CVODE's default 20).
   long setupFrequency = static_cast<long>(integratorDefault("setup_frequency"));
 };
