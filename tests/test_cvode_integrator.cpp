@@ -506,3 +506,43 @@ TEST(CvodeIntegratorTest, StepToCurrentTimeReturnsStopTime) {
   EXPECT_EQ(integrator.step(0.5).status, Status::StopTime);
   EXPECT_EQ(integrator.time(), 0.5);
 }
+
+namespace {
+
+// y' = -1000 y with a Newton matrix built from -20 instead of -1000: Newton diverges whenever the
+// step is large, so the step is set by convergence failures and the cut that follows each one.
+class WrongJacobianDecay : public ScalarSystem {
+ public:
+  WrongJacobianDecay() { lambda = -1000; }
+  bool newtonSetup(Real, const Real*, Real gamma, bool) override {
+    gamma_ = gamma;
+    return true;
+  }
+  void newtonSolve(Real* b) override { b[0] /= 1 - gamma_ * (-20); }
+
+ private:
+  Real gamma_ = 0;
+};
+
+shearjam::integrate::SolverCounters wrongJacobianRun(Real stepRatio) {
+  WrongJacobianDecay ode;
+  IntegratorSettings s = withRtol(1e-6);
+  s.stepRatioAfterNewtonFailure = stepRatio;
+  CvodeIntegrator integrator(ode, s);
+  const Real y0 = 1;
+  integrator.initialize(0, &y0);
+  runTo(integrator, 1.0);
+  EXPECT_NEAR(integrator.state()[0], 0.0, 1e-6);
+  return integrator.counters();
+}
+
+}  // namespace
+
+TEST(CvodeIntegratorTest, StepRatioAfterNewtonFailureReachesCvode) {
+  const auto quarter = wrongJacobianRun(0.25), half = wrongJacobianRun(0.5);
+  EXPECT_GT(quarter.nonlinear_failures, 0);
+  EXPECT_GT(half.nonlinear_failures, 0);
+  // A milder cut after each failure: more failures (the step is cut less), and a different path.
+  EXPECT_NE(quarter.steps, half.steps);
+  EXPECT_GT(half.nonlinear_failures, quarter.nonlinear_failures);
+}
