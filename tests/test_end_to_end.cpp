@@ -19,14 +19,14 @@ class CoulombWatch : public ProtocolObserver {
  public:
   explicit CoulombWatch(const StressControlledModel& m) : model_(m) {}
   void onSample(const Sample& s) override {
-    if (!model_.friction() || !model_.friction()->finiteFriction()) return;
+    if (!model_.terms().springs() || !model_.terms().springs()->law().finiteFriction()) return;
     const Evaluation& e = *s.evaluation;
     const auto& slotOf = model_.springSlots().slotOf();
-    const Real mu = model_.friction()->parameters().friction, kt = model_.friction()->parameters().stiffness;
+    const Real mu = model_.terms().springs()->law().parameters().friction, kt = model_.terms().springs()->law().parameters().stiffness;
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
       if (slotOf[k] < 0 || !NormalContact::inContact(e.pairs[k])) continue;
       const Real spring = kt * std::abs(e.state[model_.layout().spring(slotOf[k])]);
-      worst = std::max(worst, spring - mu * model_.contact()->normalForce(e.pairs[k]));
+      worst = std::max(worst, spring - mu * model_.terms().find<NormalContactTerm>()->law().normalForce(e.pairs[k]));
     }
   }
   const StressControlledModel& model_;

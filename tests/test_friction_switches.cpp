@@ -63,7 +63,7 @@ TEST_P(ContactOnset, GapRootDecidesTheMode) {
   std::vector<int> found(model.numRoots(), 0);
   found[onset] = -1;
   const Evaluation& e0 = model.evaluate(after.data());
-  const Real vt = model.friction()->slidingVelocity(e0.pairs[0]).apply(
+  const Real vt = model.terms().springs()->law().slidingVelocity(e0.pairs[0]).apply(
       (PairVector() << e0.rates.segment<3>(0), e0.rates.segment<3>(3)).finished(), e0.shearRate);
   EXPECT_NEAR(vt, 1 - 2 * n.y * n.y, 1e-6);
   const bool restart = model.applySpringRoots(found, after);
@@ -173,8 +173,8 @@ class CoulombBound : public ProtocolObserver {
       if (slotOf[k] < 0 || !NormalContact::inContact(e.pairs[k])) continue;
       ++contactSamples;
       const Real spring = kt * std::abs(e.state[model_.layout().spring(slotOf[k])]);
-      worstExcess = std::max(worstExcess, spring - mu * model_.contact()->normalForce(e.pairs[k]));
-      maxNormalForce = std::max(maxNormalForce, model_.contact()->normalForce(e.pairs[k]));
+      worstExcess = std::max(worstExcess, spring - mu * model_.terms().find<NormalContactTerm>()->law().normalForce(e.pairs[k]));
+      maxNormalForce = std::max(maxNormalForce, model_.terms().find<NormalContactTerm>()->law().normalForce(e.pairs[k]));
     }
   }
   const StressControlledModel& model_;

@@ -233,10 +233,10 @@ Eigen::MatrixXd handContactJacobian(const StressControlledModel& model, const Ev
   const StateLayout& L = model.layout();
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * L.particles, L.size());
   // The repulsion, in and out of contact: central, so the same four blocks and no torque.
-  if (const auto& repulsion = model.repulsion())
+  if (const RepulsionTerm* term = model.terms().find<RepulsionTerm>())
     for (const PairGeometry& g : e.pairs) {
-      if (!repulsion->acts(g)) continue;
-      addCentralForceJacobian(K, L, g, repulsion->forceJacobian(g), model.box().ly());
+      if (!term->law().acts(g)) continue;
+      addCentralForceJacobian(K, L, g, term->law().forceJacobian(g), model.box().ly());
     }
   const auto& slotOf = model.springSlots().slotOf();
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
@@ -244,14 +244,14 @@ Eigen::MatrixXd handContactJacobian(const StressControlledModel& model, const Ev
     if (g.gap >= 0) continue;
     const Index slot = slotOf[k];
     const Real s = slot >= 0 ? e.state[L.spring(slot)] : 0;
-    const Eigen::Matrix2d J = model.contact()->forceJacobian(g) + model.friction()->forceJacobian(g, s);
+    const Eigen::Matrix2d J = model.terms().find<NormalContactTerm>()->law().forceJacobian(g) + model.terms().springs()->law().forceJacobian(g, s);
     const Index ci[2] = {L.x(g.i), L.x(g.j)};
     // On the engagement ramp (mu = infinity, 0 < d < d_e) the torques a k_t s d / d_e depend on
     // r_ij too: dT_a/dr_ij = -a (k_t s / d_e) n^T for both particles (same sign).
-    const Real de = model.friction()->parameters().engagementOverlap;
+    const Real de = model.terms().springs()->law().parameters().engagementOverlap;
     if (de > 0 && -g.gap < de && slot >= 0) {
       const Eigen::RowVector2d dT =
-          -(model.friction()->parameters().stiffness * s / de) * Eigen::RowVector2d(g.n.x, g.n.y);
+          -(model.terms().springs()->law().parameters().stiffness * s / de) * Eigen::RowVector2d(g.n.x, g.n.y);
       const Real a[2] = {g.ai, g.aj};
       for (int p = 0; p < 2; ++p) {
         K.block<1, 2>(ci[p] + 2, ci[1]) += a[p] * dT;
@@ -261,7 +261,7 @@ Eigen::MatrixXd handContactJacobian(const StressControlledModel& model, const Ev
     }
     addCentralForceJacobian(K, L, g, J, model.box().ly());
     if (slot >= 0) {
-      const PairVector d = model.friction()->forceDerivative(g);
+      const PairVector d = model.terms().springs()->law().forceDerivative(g);
       K.block<3, 1>(3 * g.i, L.spring(slot)) += d.head<3>();
       K.block<3, 1>(3 * g.j, L.spring(slot)) += d.tail<3>();
     }
@@ -375,7 +375,7 @@ TEST_P(ModelJacobians, NewtonMatrixBlocks) {
     const bool cone = model.springMode(slot) == SpringMode::Slide && sign * e.slidingVelocity[k] > e.coneRate[k];
     if (cone) {
       ++onCone;
-      const Real c = -sign * v.mu * model.contact()->stiffness() / model.friction()->parameters().stiffness;
+      const Real c = -sign * v.mu * model.terms().find<NormalContactTerm>()->law().stiffness() / model.terms().springs()->law().parameters().stiffness;
       P(slot, L.x(g.i)) = -c * g.n.x;
       P(slot, L.y(g.i)) = -c * g.n.y;
       P(slot, L.x(g.j)) = c * g.n.x;
@@ -466,7 +466,7 @@ class FrozenHydrodynamicsRates {
       rates(L.angle(i)) = V(3 * i + 2) - 0.5 * gdot;
     }
     rates(L.strain()) = gdot;
-    const TangentialSpring& friction = *model_.friction();
+    const TangentialSpring& friction = model_.terms().springs()->law();
     for (Index s = 0; s < L.springCapacity; ++s) rates(L.spring(s)) = -y[L.spring(s)] / friction.parameters().relaxationTime;
     const auto& slotOf = model_.springSlots().slotOf();
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
@@ -476,7 +476,7 @@ class FrozenHydrodynamicsRates {
       PairVector pairRates;
       pairRates << rates.segment<3>(3 * g.i), rates.segment<3>(3 * g.j);
       const Real vt = friction.slidingVelocity(g).apply(pairRates, gdot);
-      const Real cone = friction.coneRate(g, model_.contact()->stiffness()).apply(pairRates, gdot);
+      const Real cone = friction.coneRate(g, model_.terms().find<NormalContactTerm>()->law().stiffness()).apply(pairRates, gdot);
       rates(L.spring(slot)) = TangentialSpring::springRate(model_.springMode(slot), y[L.spring(slot)], vt, cone);
     }
     return rates;

@@ -53,7 +53,7 @@ TEST_P(DenseResistance, SymmetricPositiveDefiniteAndAssembledFromPairBlocks) {
   // Some pairs must interact, and some be at or past contact (xi_+ = 0), or the test is vacuous.
   int interacting = 0, touching = 0;
   for (const PairGeometry& g : e.pairs) {
-    interacting += model.lubrication()->interacts(g);
+    interacting += model.terms().lubrication()->interacts(g);
     touching += g.gap < 0;
   }
   EXPECT_GT(interacting, p.n / 2);
@@ -73,8 +73,8 @@ TEST_P(DenseResistance, SymmetricPositiveDefiniteAndAssembledFromPairBlocks) {
   }
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
-    if (!model.lubrication()->interacts(g)) continue;
-    const PairMatrix m = model.lubrication()->resistance(g, model.pairCoefficients()[k]);
+    if (!model.terms().lubrication()->interacts(g)) continue;
+    const PairMatrix m = model.terms().lubrication()->resistance(g, model.pairCoefficients()[k]);
     const int idx[2] = {g.i, g.j};
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) expected.block<3, 3>(3 * idx[a], 3 * idx[b]) += m.block<3, 3>(3 * a, 3 * b);

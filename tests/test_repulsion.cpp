@@ -125,7 +125,7 @@ TEST(RepulsionInTheModel, PairListCoversItsRange) {
                                            "repulsion.length=0.05"});
   scene.skin = 0.05;
   StressControlledModel model(scene);
-  const Real h = 0.95 * model.repulsion()->range();
+  const Real h = 0.95 * model.terms().find<RepulsionTerm>()->law().range();
   const std::vector<Real> y = model.makeState({{10, 10}, {12 + h, 10}}, {0, 0}, 0);
   const Evaluation& e = model.evaluate(y.data());
   ASSERT_EQ(e.pairs.size(), 1u);
@@ -148,7 +148,7 @@ TEST(RepulsionSwitch, OffMeansNothingIsComputed) {
   scene.radius = {1, 1};
   scene = testing::withUserEffects(scene, {"effects.lubrication=off", "effects.friction=off"});
   StressControlledModel model(scene);
-  EXPECT_FALSE(model.repulsion());
+  EXPECT_EQ(model.terms().find<RepulsionTerm>(), nullptr);
   const std::vector<Real> y = model.makeState({{8, 8}, {10.01, 8}}, {0, 0}, 0);
   model.setImposedStress(0.4);
   const Evaluation& e = model.evaluate(y.data());

@@ -96,7 +96,7 @@ TEST_F(SixParticles, PairGeometryMatches) {
       expectClose(g.r.x, pairs[k].at("r_ij")[0].get<double>(), 1, "r_x");
       expectClose(g.r.y, pairs[k].at("r_ij")[1].get<double>(), 1, "r_y");
       expectClose(g.gap, pairs[k].at("gap").get<double>(), 1, "gap");
-      const GapFunctions f = model->lubrication()->gapFunctions(g.reducedGap);
+      const GapFunctions f = model->terms().lubrication()->gapFunctions(g.reducedGap);
       expectClose(f.L1, pairs[k].at("L1").get<double>(), 1, "L1");
       expectClose(f.Llog, pairs[k].at("Llog").get<double>(), 1, "Llog");
     }

@@ -105,7 +105,7 @@ TEST_P(DenseStress, LubricationOnlyViscosityAtLeastSolvent) {
 TEST_P(DenseStress, StressletIsMinusTransposeOfStrainForcing) {
   Dense d = makeDense(GetParam(), false, false);
   const Evaluation& e = d.model->evaluate(d.y.data());
-  const Lubrication& lub = *d.model->lubrication();
+  const Lubrication& lub = *d.model->terms().lubrication();
   std::mt19937 rng(GetParam().seed);
   std::uniform_real_distribution<Real> u(-1, 1);
   for (int trial = 0; trial < 3; ++trial) {
@@ -254,7 +254,7 @@ TEST(FrictionalContactStress, ShearLoadedSpringBearsPositiveShearStress) {
     const TwoDiscs with = twoDiscs(c, d, s, true), without = twoDiscs(c, d, 0, true);
     PairVector rates;
     rates << 0, 0, 0, 0.3, 0, 0;  // j moving along +x relative to i
-    EXPECT_LT(with.model->friction()->slidingVelocity(with.e.pairs[0]).apply(rates, 0), 0)
+    EXPECT_LT(with.model->terms().springs()->law().slidingVelocity(with.e.pairs[0]).apply(rates, 0), 0)
         << "the spring grows negative";
     const Real r = c.ai + c.aj - d;
     // 6 pi k_t |s| r / 2 over the area, ~5e-3: round-off 1e-15.

@@ -94,13 +94,14 @@ void RunRecorder::writeSnapshot(const Sample& s, const std::string& label) {
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
     if (g.gap >= 0) continue;
-    // With effects.contact = off an overlapping pair is a contact of the geometry (it counts for Z
-    // and the rattlers) that carries no force: there is no contact law to ask.
-    const auto& contactLaw = model_.contact();
-    const Real fn = contactLaw ? contactLaw->normalForce(g) : 0;
-    Real ft = 0;  // along t, on i
-    if (const auto& fr = model_.friction()) {
-      const PairVector f = fr->force(g, model_.springValue(e.state.data(), k));
+    // The contact's force on i, as the evaluation summed it (normal contact and spring), along n
+    // and t. With effects.contact = off an overlapping pair is a contact of the geometry (it counts
+    // for Z and the rattlers) that carries no force.
+    const PairDirectForce& direct = e.direct.pair[k];
+    Real fn = 0, ft = 0;  // ft along t, on i
+    if (direct.actedOnBy(StressSource::Contact)) {
+      const PairVector& f = direct.bySource[static_cast<int>(StressSource::Contact)];
+      fn = -(f(0) * g.n.x + f(1) * g.n.y);
       ft = f(0) * g.t.x + f(1) * g.t.y;
     }
     char line[256];

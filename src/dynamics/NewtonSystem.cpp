@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "shearjam/dynamics/DirectForces.hpp"
 #include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/dynamics/StressScale.hpp"
 
@@ -10,35 +11,38 @@ namespace shearjam {
 
 void NewtonSystem::linearise(const StressControlledModel& model, const Evaluation& e, long patternVersion) {
   const StateLayout& L = model.layout();
+  const ActiveTerms& terms = model.terms();
   particles_ = L.particles;
   springs_ = L.springCapacity;
   n_ = L.size();
   boxHeight_ = model.box().ly();
   shearRate_ = e.shearRate;
   patternVersion_ = patternVersion;
-  const auto& friction = model.friction();
-  relaxationRate_ = friction ? 1 / friction->parameters().relaxationTime : 0;
+  const TangentialSpringTerm* springTerm = terms.springs();
+  relaxationRate_ = springTerm ? springTerm->relaxationRate() : 0;
   freezeHydrodynamics(model, e, patternVersion);
 
   gradient_ = Eigen::VectorXd::Zero(n_);
   forceByStrain_ = Eigen::VectorXd::Zero(3 * particles_);
   contacts_.clear();
   springRows_.assign(springs_, SpringRow{});
-  if (model.contact() || model.repulsion()) {
-    // d gdot / dy = -(d sigma_I / dy) / sigma_P, sigma_I = (6 pi / A)(W_xy - V_c . R_FE:E_hat).
-    const Real rateByStresslet = -stressletToStress(model.box().area()) / e.unitRateStressXY;
-    const auto& slotOf = model.springSlots().slotOf();
-    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-      const PairGeometry& g = e.pairs[k];
-      const Index slot = friction ? slotOf[k] : -1;
-      Vec2 force;  // direct force on i: normal contact plus spring, plus the repulsion
-      contacts_.push_back(contactBlock(model, e, g, slot, force));
-      if (NormalContact::inContact(g) || (model.repulsion() && model.repulsion()->acts(g))) {
-        addRateGradient(L, e, g, contacts_.back(), force, rateByStresslet);
-        addForceByStrain(g, contacts_.back());
-      }
-      if (slot >= 0) springRows_[slot] = springRow(model, e, k, slot);
+  if (terms.direct().empty()) {
+    linearised_ = true;
+    return;
+  }
+  // d gdot / dy = -(d sigma_I / dy) / sigma_P, sigma_I = (6 pi / A)(W_xy - V_c . R_FE:E_hat).
+  const Real rateByStresslet = -stressletToStress(model.box().area()) / e.unitRateStressXY;
+  const SpringView springView = model.springView(e.state.data());
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    const PairState p = springView.of(g, k);
+    contacts_.push_back(contactBlock(g, directForceJacobian(terms, p), p.slot));
+    if (e.direct.pair[k].actedOn()) {
+      const PairVector& f = e.direct.pair[k].total;
+      addRateGradient(L, e, g, contacts_.back(), Vec2{f(0), f(1)}, rateByStresslet);
+      addForceByStrain(g, contacts_.back());
     }
+    if (p.slot >= 0) springRows_[p.slot] = springRow(*springTerm, model, e, k, p.slot);
   }
   linearised_ = true;
 }
@@ -52,7 +56,8 @@ void NewtonSystem::freezeHydrodynamics(const StressControlledModel& model, const
   // R's order knows the pair graph only when lubrication puts the pairs into R; without it R is
   // block diagonal, and KLU orders the contact pattern itself.
   if (patternVersion != builtPatternVersion_)
-    klu_.setOrdering(model.lubrication() ? eliminationOrder(model.resistance().ordering()) : std::vector<long>{});
+    klu_.setOrdering(model.terms().lubrication() ? eliminationOrder(model.resistance().ordering())
+                                                 : std::vector<long>{});
   Eigen::VectorXd uhat = Eigen::VectorXd::Zero(3 * particles_);
   for (Index i = 0; i < particles_; ++i) {
     uhat(3 * i) = e.state[L.y(i)];
@@ -61,11 +66,9 @@ void NewtonSystem::freezeHydrodynamics(const StressControlledModel& model, const
   c_ = e.strainForcing + R_ * uhat;
 }
 
-// The derivatives of one listed pair's direct force (zero where nothing acts: the block is kept so
-// that the pattern stays fixed). `force` returns the pair's force on i: normal contact plus spring,
-// plus the repulsion.
-NewtonSystem::ContactBlock NewtonSystem::contactBlock(const StressControlledModel& model, const Evaluation& e,
-                                                      const PairGeometry& g, Index slot, Vec2& force) const {
+// The block of one listed pair, from the derivatives its acting terms gave (zero where nothing acts:
+// the block is kept so that the pattern stays fixed).
+NewtonSystem::ContactBlock NewtonSystem::contactBlock(const PairGeometry& g, const PairForceJacobian& J, Index slot) {
   ContactBlock b;
   b.i = g.i;
   b.j = g.j;
@@ -73,36 +76,13 @@ NewtonSystem::ContactBlock NewtonSystem::contactBlock(const StressControlledMode
   b.ai = g.ai;
   b.aj = g.aj;
   b.slot = slot;
-  force = Vec2{};
-  if (model.contact() && NormalContact::inContact(g)) contactPart(model, e, g, b, force);
-  // The repulsion acts over its own range, in and out of contact.
-  if (const auto& repulsion = model.repulsion(); repulsion && repulsion->acts(g)) {
-    force += repulsion->forceOnI(g);
-    b.forceJacobian += repulsion->forceJacobian(g);
-  }
+  b.forceJacobian = J.force;
+  b.torqueJacobian = J.torque;
+  b.forceBySpring = J.bySpring;
   return b;
 }
 
-// The touching pair's contact and spring parts of its block and force.
-void NewtonSystem::contactPart(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g,
-                               ContactBlock& b, Vec2& force) const {
-  const StateLayout& L = model.layout();
-  const auto& friction = model.friction();
-  force = model.contact()->forceOnI(g);
-  b.forceJacobian = model.contact()->forceJacobian(g);
-  if (b.slot >= 0) {
-    const Real s = e.state[L.spring(b.slot)];
-    const Eigen::Matrix2d Js = friction->forceJacobian(g, s);
-    b.forceJacobian += Js;
-    // T_a = a_a k_t s e(d): dT_a/dr = a_a t^T J_spring (t^T J_spring picks the ramp term).
-    b.torqueJacobian = Eigen::RowVector2d(g.t.x, g.t.y) * Js;
-    b.forceBySpring = friction->forceDerivative(g);
-    const PairVector fs = friction->force(g, s);
-    force += Vec2{fs(0), fs(1)};
-  }
-}
-
-// A touching pair's part of d gdot / dy = -(6 pi / (A sigma_P)) (dW_xy/dy - K^T V_h), with
+// An acted-on pair's part of d gdot / dy = -(6 pi / (A sigma_P)) (dW_xy/dy - K^T V_h), with
 // W_xy = (r_x F_y + r_y F_x) / 2 and V_h the unit-rate velocities (the bordered last row).
 void NewtonSystem::addRateGradient(const StateLayout& L, const Evaluation& e, const PairGeometry& g,
                                    const ContactBlock& b, Vec2 force, Real rateByStresslet) {
@@ -128,7 +108,7 @@ void NewtonSystem::addRateGradient(const StateLayout& L, const Evaluation& e, co
   }
 }
 
-// A touching pair's part of d F / d gamma, through the image shift: dr/dgamma = -m L_y x_hat.
+// An acted-on pair's part of d F / d gamma, through the image shift: dr/dgamma = -m L_y x_hat.
 void NewtonSystem::addForceByStrain(const PairGeometry& g, const ContactBlock& b) {
   const Eigen::Vector2d dFi = -g.image * boxHeight_ * b.forceJacobian.col(0);
   forceByStrain_.segment<2>(3 * g.i) += dFi;
@@ -137,43 +117,29 @@ void NewtonSystem::addForceByStrain(const PairGeometry& g, const ContactBlock& b
   forceByStrain_(3 * g.j + 2) += -g.image * boxHeight_ * g.aj * b.torqueJacobian(0);
 }
 
-// The spring row of slot `slot`, owned by listed pair k: out of contact it relaxes; in contact it
-// follows v_t or, sliding on the cone branch (finite mu), sgn(s) times the cone rate.
-NewtonSystem::SpringRow NewtonSystem::springRow(const StressControlledModel& model, const Evaluation& e,
-                                                std::size_t k, Index slot) const {
+// The spring row of slot `slot`, owned by listed pair k: out of contact it relaxes; in contact the
+// spring term linearises its rate law at the pair's relative velocity.
+NewtonSystem::SpringRow NewtonSystem::springRow(const TangentialSpringTerm& springs, const StressControlledModel& model,
+                                                const Evaluation& e, std::size_t k, Index slot) const {
   const StateLayout& L = model.layout();
   const PairGeometry& g = e.pairs[k];
-  const auto& friction = model.friction();
-  const auto& contact = model.contact();
   const bool touching = NormalContact::inContact(g);
   SpringRow row;
   row.i = g.i;
   row.j = g.j;
   row.followsVelocity = touching;
   if (!touching) return row;
-  const SpringMode mode = model.springMode(slot);
-  const Real s = e.state[L.spring(slot)];
-  const bool cone = friction->finiteFriction() &&
-                    TangentialSpring::coneBranchActive(mode, s, e.slidingVelocity[k], e.coneRate[k]);
-  row.row = cone ? friction->coneRate(g, contact->stiffness()) : friction->slidingVelocity(g);
-  // Relative velocity of the pair w = dr/dt; v_t = t.w - ..., cone rate = c n.w, with
-  // dt/dr = -n t^T / r and dn/dr = t t^T / r.
+  // Relative velocity of the pair w = dr/dt.
   const Real wx = e.rates(L.x(g.j)) - e.rates(L.x(g.i)) - g.image * boxHeight_ * e.shearRate;
   const Real wy = e.rates(L.y(g.j)) - e.rates(L.y(g.i));
-  const Eigen::RowVector2d tT(g.t.x, g.t.y);
-  if (cone) {
-    const Real c = -friction->parameters().friction * contact->stiffness() / friction->parameters().stiffness;
-    row.geometric = c * (g.t.x * wx + g.t.y * wy) / g.distance * tT;
-  } else {
-    row.geometric = -(g.n.x * wx + g.n.y * wy) / g.distance * tT;
-  }
+  TangentialSpringTerm::ContactRate rate;
+  rate.slidingVelocity = e.slidingVelocity[k];
+  rate.coneRate = e.coneRate[k];
+  const TangentialSpringTerm::LinearisedRate lin =
+      springs.linearisedRate(g, model.springMode(slot), e.state[L.spring(slot)], rate, Vec2{wx, wy});
+  row.row = lin.row;
+  row.geometric = lin.geometric;
   row.image = g.image;
-  // The cone branch's rate is sgn(s) times the cone rate.
-  if (cone && s < 0) {
-    row.row.onParticles = -row.row.onParticles;
-    row.row.onStrain = -row.row.onStrain;
-    row.geometric = -row.geometric;
-  }
   return row;
 }
 

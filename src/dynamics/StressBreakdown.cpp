@@ -20,34 +20,20 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
   out.perParticle.assign(N, SymTensor2{});
   const Real area = model.box().area();
   const Real gdot = e.shearRate;
-  SymTensor2 contactSum, stressletContact, stressletUnit;
-  if (const auto& contact = model.contact()) {
-    const auto& friction = model.friction();
+  SymTensor2 stressletContact, stressletUnit;
+  // The direct forces' stresslets W, as the evaluation formed them, source by source; each pair's W
+  // is split between the two particles as a_i/(a_i+a_j) and a_j/(a_i+a_j) (model.md §5).
+  for (int s = 0; s < kStressSources; ++s)
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      const PairDirectForce& f = e.direct.pair[k];
+      if (!f.actedOnBy(static_cast<StressSource>(s))) continue;
       const PairGeometry& g = e.pairs[k];
-      if (!NormalContact::inContact(g)) continue;
-      Vec2 F = contact->forceOnI(g);
-      if (friction) {
-        const PairVector fs = friction->force(g, model.springValue(e.state.data(), k));
-        F += Vec2{fs(0), fs(1)};
-      }
-      const SymTensor2 W = sym(g.r, F);
-      contactSum += W;
-      out.perParticle[g.i] += (g.ai / (g.ai + g.aj)) * W;
-      out.perParticle[g.j] += (g.aj / (g.ai + g.aj)) * W;
+      out.perParticle[g.i] += (g.ai / (g.ai + g.aj)) * f.stresslet[s];
+      out.perParticle[g.j] += (g.aj / (g.ai + g.aj)) * f.stresslet[s];
     }
-  }
-  SymTensor2 repulsionSum;
-  if (const auto& repulsion = model.repulsion()) {
-    for (const PairGeometry& g : e.pairs) {
-      if (!repulsion->acts(g)) continue;
-      const SymTensor2 W = repulsion->stresslet(g);
-      repulsionSum += W;
-      out.perParticle[g.i] += (g.ai / (g.ai + g.aj)) * W;
-      out.perParticle[g.j] += (g.aj / (g.ai + g.aj)) * W;
-    }
-  }
-  if (const auto& lub = model.lubrication()) {
+  const SymTensor2& contactSum = e.direct.stressletSum[static_cast<int>(StressSource::Contact)];
+  const SymTensor2& repulsionSum = e.direct.stressletSum[static_cast<int>(StressSource::Repulsion)];
+  if (const Lubrication* lub = model.terms().lubrication()) {
     const auto& coefficients = model.pairCoefficients();
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
       const PairGeometry& g = e.pairs[k];
@@ -68,7 +54,7 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
   out.solvent = (2 * gdot) * unitShearRate();
   out.repulsion = inv * repulsionSum;
   out.rateIndependent = inv * (contactSum + stressletContact);
-  if (model.repulsion()) out.rateIndependent += out.repulsion;
+  if (model.terms().hasSource(StressSource::Repulsion)) out.rateIndependent += out.repulsion;
   out.unitRate = inv * stressletUnit + 2.0 * unitShearRate();
   out.total = out.rateIndependent + gdot * out.unitRate;
   return out;

@@ -63,6 +63,51 @@ Real TangentialSpring::springRate(SpringMode mode, Real s, Real vt, Real coneRat
   return s >= 0 ? coneRate : -coneRate;
 }
 
+void TangentialSpringTerm::addJacobian(const PairState& p, PairForceJacobian& J) const {
+  if (p.slot < 0) return;
+  const PairGeometry& g = p.geometry;
+  const Eigen::Matrix2d Js = law_.forceJacobian(g, p.spring);
+  J.force += Js;
+  // T_a = a_a k_t s e(d): dT_a/dr = a_a t^T J_spring (t^T J_spring picks the ramp term).
+  J.torque += Eigen::RowVector2d(g.t.x, g.t.y) * Js;
+  J.bySpring += law_.forceDerivative(g);
+}
+
+TangentialSpringTerm::ContactRate TangentialSpringTerm::contactRate(const PairGeometry& g, SpringMode mode, Real s,
+                                                                    const PairVector& pairRates, Real shearRate) const {
+  ContactRate r;
+  r.slidingVelocity = law_.slidingVelocity(g).apply(pairRates, shearRate);
+  r.rate = r.slidingVelocity;
+  if (finiteFriction()) {
+    r.coneRate = law_.coneRate(g, contact_.stiffness()).apply(pairRates, shearRate);
+    r.rate = TangentialSpring::springRate(mode, s, r.slidingVelocity, r.coneRate);
+  }
+  return r;
+}
+
+// In contact the spring follows v_t or, sliding on the cone branch (finite mu), sgn(s) times the
+// cone rate. v_t = t.w - ... and the cone rate c n.w, with dt/dr = -n t^T / r and dn/dr = t t^T / r.
+TangentialSpringTerm::LinearisedRate TangentialSpringTerm::linearisedRate(const PairGeometry& g, SpringMode mode, Real s,
+                                                                          const ContactRate& rate, Vec2 w) const {
+  const bool cone = finiteFriction() && TangentialSpring::coneBranchActive(mode, s, rate.slidingVelocity, rate.coneRate);
+  LinearisedRate out;
+  out.row = cone ? law_.coneRate(g, contact_.stiffness()) : law_.slidingVelocity(g);
+  const Eigen::RowVector2d tT(g.t.x, g.t.y);
+  if (cone) {
+    const Real c = -law_.parameters().friction * contact_.stiffness() / law_.parameters().stiffness;
+    out.geometric = c * (g.t.x * w.x + g.t.y * w.y) / g.distance * tT;
+  } else {
+    out.geometric = -(g.n.x * w.x + g.n.y * w.y) / g.distance * tT;
+  }
+  // The cone branch's rate is sgn(s) times the cone rate.
+  if (cone && s < 0) {
+    out.row.onParticles = -out.row.onParticles;
+    out.row.onStrain = -out.row.onStrain;
+    out.geometric = -out.geometric;
+  }
+  return out;
+}
+
 std::vector<ParameterDecl> tangentialSpringParameters() {
   return {realParameter("friction", "tangential_stiffness", "F0/a", "0", 0, 1e9, "k_t; 0 means 0.5 k_n"),
           realParameter("friction", "relaxation_time", "t0", "1e-3", 0, 1,

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "shearjam/dynamics/DirectForces.hpp"
 #include "shearjam/physics/PairGeometry.hpp"
 
 namespace shearjam {
@@ -14,7 +15,8 @@ struct Evaluation {
   Real strain = 0;
   std::vector<PairGeometry> pairs;  // aligned with the pair list
 
-  Eigen::VectorXd contactForce;     // F_c: forces and torques of the contacts and the repulsion (rate independent)
+  DirectForces direct;              // per listed pair: the direct terms' force and stresslet (DirectForces.hpp)
+  Eigen::VectorXd contactForce;     // F_c: the direct forces and torques assembled (rate independent)
   Eigen::VectorXd strainForcing;    // R_FE : E_hat (unit rate)
   Eigen::VectorXd velocityContact;  // V_c = R^-1 F_c
   Eigen::VectorXd velocityUnitRate; // V_h = R^-1 R_FE:E_hat
@@ -22,7 +24,7 @@ struct Evaluation {
   Eigen::VectorXd rates;            // dy/dt
 
   Real imposedStress = 0;
-  Real contactStressXY = 0;          // (6 pi / A) sum of W_xy over contacts and repulsion, in sigma0
+  Real contactStressXY = 0;          // (6 pi / A) sum of W_xy over the direct forces, in sigma0
   Real rateIndependentStressXY = 0;  // sigma_I
   Real unitRateStressXY = 0;         // sigma_P (>= 1: includes the solvent)
   Real shearRate = 0;                // gdot

@@ -64,14 +64,12 @@ class NewtonSystem {
   };
   // The steps of linearise.
   void freezeHydrodynamics(const StressControlledModel& model, const Evaluation& e, long patternVersion);
-  void contactPart(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g, ContactBlock& b,
-                   Vec2& force) const;
-  ContactBlock contactBlock(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g,
-                            Index slot, Vec2& force) const;
+  static ContactBlock contactBlock(const PairGeometry& g, const PairForceJacobian& J, Index slot);
   void addRateGradient(const StateLayout& L, const Evaluation& e, const PairGeometry& g, const ContactBlock& b,
                        Vec2 force, Real rateByStresslet);
   void addForceByStrain(const PairGeometry& g, const ContactBlock& b);
-  SpringRow springRow(const StressControlledModel& model, const Evaluation& e, std::size_t k, Index slot) const;
+  SpringRow springRow(const TangentialSpringTerm& springs, const StressControlledModel& model, const Evaluation& e,
+                      std::size_t k, Index slot) const;
 
   template <class Emit>
   void emitEntries(Real gamma, Emit&& emit) const;

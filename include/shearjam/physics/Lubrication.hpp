@@ -4,6 +4,7 @@
 #include "shearjam/core/ParameterDecl.hpp"
 #include "shearjam/core/SymTensor2.hpp"
 #include "shearjam/physics/PairGeometry.hpp"
+#include "shearjam/physics/PairTerm.hpp"
 #include "shearjam/physics/PairVectors.hpp"
 #include "shearjam/physics/ResistanceCoefficients.hpp"
 
@@ -27,9 +28,14 @@ struct PairStresslets {
   SymTensor2 onI, onJ;
 };
 
-class Lubrication {
+// The hydrodynamic term (`[effects] lubrication`): it enters R, R_FE:E_hat and the stresslets of the
+// velocities, through its own interface below, not as a direct force.
+class Lubrication final : public PairTerm {
  public:
   explicit Lubrication(LubricationParameters p);
+
+  std::string_view name() const override { return "lubrication"; }
+  Real reducedRange(Real) const override { return p_.cutoff; }
 
   const LubricationParameters& parameters() const { return p_; }
   bool interacts(const PairGeometry& g) const { return g.reducedGap < p_.cutoff; }

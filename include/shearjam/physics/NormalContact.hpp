@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "shearjam/physics/PairGeometry.hpp"
+#include "shearjam/physics/PairTerm.hpp"
 #include "shearjam/physics/PairVectors.hpp"
 
 namespace shearjam {
@@ -30,6 +31,26 @@ class NormalContact {
 
  private:
   NormalContactParameters p_;
+};
+
+// The normal contact as a direct term (`[effects] contact`): acts while the surfaces overlap, a
+// central force, part of the contact stress.
+class NormalContactTerm final : public DirectPairTerm {
+ public:
+  explicit NormalContactTerm(NormalContactParameters p) : law_(p) {}
+  const NormalContact& law() const { return law_; }
+
+  std::string_view name() const override { return "contact"; }
+  Real reducedRange(Real) const override { return 0; }
+  StressSource stressSource() const override { return StressSource::Contact; }
+  bool acts(const PairGeometry& g) const override { return NormalContact::inContact(g); }
+  PairVector force(const PairState& p) const override { return centralPairForce(law_.forceOnI(p.geometry)); }
+  void addJacobian(const PairState& p, PairForceJacobian& J) const override {
+    J.force += law_.forceJacobian(p.geometry);
+  }
+
+ private:
+  NormalContact law_;
 };
 
 }  // namespace shearjam

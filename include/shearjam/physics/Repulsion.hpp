@@ -14,6 +14,7 @@
 #include "shearjam/core/ParameterDecl.hpp"
 #include "shearjam/core/SymTensor2.hpp"
 #include "shearjam/physics/PairGeometry.hpp"
+#include "shearjam/physics/PairTerm.hpp"
 
 namespace shearjam {
 
@@ -63,6 +64,26 @@ class Repulsion {
 
  private:
   RepulsionParameters p_;
+};
+
+// The repulsion as a direct term (`[effects] repulsion`): acts over its own range, in and out of
+// contact; its stresslet is reported apart from the contacts'.
+class RepulsionTerm final : public DirectPairTerm {
+ public:
+  explicit RepulsionTerm(RepulsionParameters p) : law_(p) {}
+  const Repulsion& law() const { return law_; }
+
+  std::string_view name() const override { return "repulsion"; }
+  Real reducedRange(Real smallestRadius) const override { return law_.range() / smallestRadius; }
+  StressSource stressSource() const override { return StressSource::Repulsion; }
+  bool acts(const PairGeometry& g) const override { return law_.acts(g); }
+  PairVector force(const PairState& p) const override { return centralPairForce(law_.forceOnI(p.geometry)); }
+  void addJacobian(const PairState& p, PairForceJacobian& J) const override {
+    J.force += law_.forceJacobian(p.geometry);
+  }
+
+ private:
+  Repulsion law_;
 };
 
 }  // namespace shearjam

@@ -4,9 +4,12 @@
 // a_j k_t s. The spring history s is ODE state; this class only evaluates laws of it.
 #include "shearjam/core/ParameterDecl.hpp"
 #include <Eigen/Core>
+#include <cmath>
 #include <limits>
 
+#include "shearjam/physics/NormalContact.hpp"
 #include "shearjam/physics/PairGeometry.hpp"
+#include "shearjam/physics/PairTerm.hpp"
 #include "shearjam/physics/PairVectors.hpp"
 
 namespace shearjam {
@@ -74,6 +77,63 @@ class TangentialSpring {
  private:
   TangentialSpringParameters p_;
   Real boxHeight_;
+};
+
+// The tangential spring as a direct term (`[effects] friction`, needs the contact) and the law of its
+// state, the one pair state of the model: the spring rate, its linearisation for the Newton matrix
+// and the Coulomb cone that the stick/slip switches test (model.md §4). The cone mu F_n is the
+// normal contact's, so the term holds that law too.
+class TangentialSpringTerm final : public DirectPairTerm {
+ public:
+  TangentialSpringTerm(TangentialSpringParameters p, Real boxHeight, NormalContactParameters contact)
+      : law_(p, boxHeight), contact_(contact) {}
+  const TangentialSpring& law() const { return law_; }
+  const NormalContact& contact() const { return contact_; }
+  bool finiteFriction() const { return law_.finiteFriction(); }
+
+  // --- the direct force
+  std::string_view name() const override { return "friction"; }
+  Real reducedRange(Real) const override { return 0; }
+  StressSource stressSource() const override { return StressSource::Contact; }
+  bool acts(const PairGeometry& g) const override { return NormalContact::inContact(g); }
+  PairVector force(const PairState& p) const override { return law_.force(p.geometry, p.spring); }
+  // Only a pair with a slot has a spring to differentiate by (a touching pair without one carries
+  // s = 0 and no force).
+  void addJacobian(const PairState& p, PairForceJacobian& J) const override;
+
+  // --- the state rate
+  // 1 / tau_r: out of contact ds/dt = -s / tau_r.
+  Real relaxationRate() const { return 1 / law_.parameters().relaxationTime; }
+  struct ContactRate {
+    Real rate = 0;             // ds/dt
+    Real slidingVelocity = 0;  // v_t
+    Real coneRate = 0;         // the cone radius' rate (finite mu only; 0 otherwise)
+  };
+  // A touching pair's spring rate at state rates `pairRates` (x, y, theta of i then j) and gdot.
+  ContactRate contactRate(const PairGeometry& g, SpringMode mode, Real s, const PairVector& pairRates,
+                          Real shearRate) const;
+  // d(ds/dt) of a touching pair: the row of the rate law in the state rates (P, NewtonSystem.hpp)
+  // and its geometric part d(ds/dt)/d(r_ij) at fixed rates, for the pair's relative velocity w = dr_ij/dt.
+  struct LinearisedRate {
+    RateRow row;
+    Eigen::RowVector2d geometric = Eigen::RowVector2d::Zero();
+  };
+  LinearisedRate linearisedRate(const PairGeometry& g, SpringMode mode, Real s, const ContactRate& rate,
+                                Vec2 relativeVelocity) const;
+
+  // --- the switches (model.md §4; numerics.md "Friction and switches")
+  // mu k_n d - k_t |s|: positive inside the Coulomb cone, zero on it.
+  Real slipMargin(const PairGeometry& g, Real s) const {
+    return law_.parameters().friction * contact_.stiffness() * (-g.gap) - law_.parameters().stiffness * std::abs(s);
+  }
+  // The spring exactly on the cone, |k_t s| = mu F_n, with the sign of `direction`.
+  Real onCone(const PairGeometry& g, Real direction) const {
+    return (direction >= 0 ? 1 : -1) * law_.parameters().friction * contact_.normalForce(g) / law_.parameters().stiffness;
+  }
+
+ private:
+  TangentialSpring law_;
+  NormalContact contact_;
 };
 
 }  // namespace shearjam

@@ -1,0 +1,57 @@
+#pragma once
+// The root functions of the stress-controlled model and what the protocol does at them (model.md
+// §4, §6, §7; numerics.md "Roots", "Friction and switches"): the jam and the stage's strain limit,
+// and with finite mu two functions per spring slot for the stick/slip switches, which change the
+// slots' modes and edit the state.
+#include <limits>
+#include <vector>
+
+#include "shearjam/dynamics/Evaluation.hpp"
+#include "shearjam/dynamics/StateStore.hpp"
+#include "shearjam/physics/TangentialSpring.hpp"
+
+namespace shearjam {
+
+// Thresholds and limits for the root functions. No defaults: the protocol sets them from its
+// StagePlan, which takes them from the case schema, at every stage start.
+struct RootSettings {
+  Real velocityThreshold = std::numeric_limits<Real>::quiet_NaN();  // max_i |V_i| in a gdot0
+  Real rateThreshold = std::numeric_limits<Real>::quiet_NaN();      // |gdot| in gdot0
+  Real stageStartStrain = 0;
+  Real maxStageStrain = std::numeric_limits<Real>::quiet_NaN();     // gamma_max of the current stage
+};
+
+// Indices of the root functions.
+struct RootIndex {
+  static constexpr Index jammed = 0;
+  static constexpr Index strainLimit = 1;
+  static constexpr Index firstSpring = 2;  // then two per spring slot: slip onset, stick onset
+};
+
+class ModelEvents {
+ public:
+  // `springs` may be null (no friction); the events then have no spring functions.
+  ModelEvents(const TangentialSpringTerm* springs, StateStore& state) : springs_(springs), state_(state) {}
+
+  RootSettings& settings() { return settings_; }
+  Index count() const;
+  std::vector<int> directions() const;
+  void evaluate(const Evaluation& e, const Real* y, Real* g) const;
+  // Apply the stick/slip switches of the roots found at the state y of evaluation e; true when a
+  // mode changed or y was edited (the caller then restarts from y). A spring left over from an
+  // earlier contact that is larger than springTolerance is dropped at onset.
+  bool applySpringRoots(const std::vector<int>& found, const Evaluation& e, std::vector<Real>& y,
+                        Real springTolerance);
+  // Stick-to-slide switches applied so far.
+  long slipSwitches() const { return slipSwitches_; }
+
+ private:
+  bool springRoots() const { return springs_ && springs_->finiteFriction(); }
+
+  const TangentialSpringTerm* springs_;
+  StateStore& state_;
+  RootSettings settings_;
+  long slipSwitches_ = 0;
+};
+
+}  // namespace shearjam

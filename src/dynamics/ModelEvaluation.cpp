@@ -1,0 +1,136 @@
+// One evaluation of the stress-controlled model at a state y (model.md §5, in its order): the pair
+// geometry, the rate-independent forces and the unit-rate forcing, both velocity solves, gdot from
+// the imposed stress, then the state rates.
+#include <algorithm>
+#include <cmath>
+
+#include "shearjam/core/Errors.hpp"
+#include "shearjam/dynamics/DirectForces.hpp"
+#include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/dynamics/StressScale.hpp"
+
+namespace shearjam {
+
+void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
+  readState(y, e);
+  e.contactForce = Eigen::VectorXd::Zero(3 * state_.layout().particles);
+  evaluateDirectForces(terms_, e.pairs, state_.springView(y), e.direct, e.contactForce);
+  const Real strainStressletXY = addStrainForcing(e);
+  solveVelocities(e);
+  controlStress(e, strainStressletXY);
+  computeParticleRates(y, e);
+  computeSpringRates(y, e);
+  // NaN from a degenerate pair (coincident centres) or an overflowing solve: let CVODE cut the step.
+  if (!e.rates.allFinite()) throw RecoverableError("the state rates are not finite");
+}
+
+// The positions, the strain and the listed pairs' geometry at y (the memo key too).
+void StressControlledModel::readState(const Real* y, Evaluation& e) const {
+  const StateLayout& L = state_.layout();
+  const Index N = L.particles, n = L.size();
+  e.state.assign(y, y + n);
+  e.position.resize(N);
+  for (Index i = 0; i < N; ++i) e.position[i] = {y[L.x(i)], y[L.y(i)]};
+  e.strain = y[L.strain()];
+  for (Index i = 0; i < n; ++i)
+    if (!std::isfinite(y[i])) throw RecoverableError("state is not finite");
+
+  const auto& pairs = pairList_->pairs();
+  e.pairs.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    e.pairs[k] = makePairGeometry(box_, e.position, scene_.radius, pairs[k], e.strain);
+}
+
+// Unit-rate strain forcing R_FE:E_hat into e.strainForcing; returns the strain part of the
+// stresslet's xy component.
+Real StressControlledModel::addStrainForcing(Evaluation& e) const {
+  e.strainForcing = Eigen::VectorXd::Zero(3 * state_.layout().particles);
+  Real strainStressletXY = 0;
+  const Lubrication* lubrication = terms_.lubrication();
+  if (!lubrication) return strainStressletXY;
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    if (!lubrication->interacts(g)) continue;
+    const PairVector f = lubrication->strainForcing(g, coefficients_[k]);
+    e.strainForcing.segment<3>(3 * g.i) += f.head<3>();
+    e.strainForcing.segment<3>(3 * g.j) += f.tail<3>();
+    const PairStresslets S = lubrication->strainStresslet(g, coefficients_[k]);
+    strainStressletXY += S.onI.xy + S.onJ.xy;
+  }
+  return strainStressletXY;
+}
+
+// R once factorised at this configuration: V_c = R^-1 F_c and V_h = R^-1 R_FE:E_hat.
+void StressControlledModel::solveVelocities(Evaluation& e) {
+  const Index unknowns = 3 * state_.layout().particles;
+  resistance_.assembleAndFactorize(e.pairs, coefficients_);
+  if (terms_.lubrication()) {
+    // Both right-hand sides in one solve: each pass over the factor serves the two.
+    Eigen::Matrix<Real, Eigen::Dynamic, 2> forcing(unknowns, 2);
+    forcing << e.contactForce, e.strainForcing;
+    resistance_.solveInPlace(forcing);
+    e.velocityContact = forcing.col(0);
+    e.velocityUnitRate = forcing.col(1);
+  } else {
+    e.velocityContact = e.contactForce;
+    resistance_.solveInPlace(e.velocityContact);
+    e.velocityUnitRate = Eigen::VectorXd::Zero(unknowns);  // no strain forcing without lubrication
+  }
+}
+
+// Stress control (model.md §5): the shear rate at which the stress is the imposed one. The velocity
+// stresslet's xy part follows from the symmetry E_hat : S_velocity(V) = -V . (R_FE : E_hat), so
+// sigma_I and sigma_P need two dot products. The direct forces' W_xy is summed source by source.
+void StressControlledModel::controlStress(Evaluation& e, Real strainStressletXY) const {
+  Real directW = 0;
+  for (const SymTensor2& W : e.direct.stressletSum) directW += W.xy;
+  const Real toStress = stressletToStress(box_.area());
+  e.imposedStress = imposedStress_;
+  e.contactStressXY = toStress * directW;
+  e.rateIndependentStressXY = toStress * (directW - e.velocityContact.dot(e.strainForcing));
+  e.unitRateStressXY = 1 + toStress * (strainStressletXY - e.velocityUnitRate.dot(e.strainForcing));
+  e.shearRate = (imposedStress_ - e.rateIndependentStressXY) / e.unitRateStressXY;
+  e.velocity = e.velocityContact + e.shearRate * e.velocityUnitRate;
+}
+
+// The rates of the positions, angles and strain: the non-affine velocity plus the affine flow.
+void StressControlledModel::computeParticleRates(const Real* y, Evaluation& e) const {
+  const StateLayout& L = state_.layout();
+  e.rates.resize(L.size());
+  e.maxNonaffineVelocity = 0;
+  for (Index i = 0; i < L.particles; ++i) {
+    const Real vx = e.velocity(3 * i), vy = e.velocity(3 * i + 1);
+    e.maxNonaffineVelocity = std::max(e.maxNonaffineVelocity, std::hypot(vx, vy));
+    e.rates(L.x(i)) = vx + e.shearRate * y[L.y(i)];
+    e.rates(L.y(i)) = vy;
+    e.rates(L.angle(i)) = e.velocity(3 * i + 2) - 0.5 * e.shearRate;
+  }
+  e.rates(L.strain()) = e.shearRate;
+}
+
+// The springs' rates (the spring term's state law): relaxing out of contact, the Coulomb rule in it.
+void StressControlledModel::computeSpringRates(const Real* y, Evaluation& e) const {
+  e.slidingVelocity.clear();
+  e.coneRate.clear();
+  const TangentialSpringTerm* springs = terms_.springs();
+  if (!springs) return;
+  const StateLayout& L = state_.layout();
+  const Real relax = springs->relaxationRate();
+  for (Index s = 0; s < L.springCapacity; ++s) e.rates(L.spring(s)) = -relax * y[L.spring(s)];
+  e.slidingVelocity.assign(e.pairs.size(), 0.0);
+  e.coneRate.assign(e.pairs.size(), 0.0);
+  const auto& slotOf = state_.slots().slotOf();
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const PairGeometry& g = e.pairs[k];
+    const Index slot = slotOf[k];
+    if (slot < 0 || !NormalContact::inContact(g)) continue;
+    PairVector pairRates;
+    pairRates << e.rates.segment<3>(3 * g.i), e.rates.segment<3>(3 * g.j);
+    const auto rate = springs->contactRate(g, state_.mode(slot), y[L.spring(slot)], pairRates, e.shearRate);
+    e.slidingVelocity[k] = rate.slidingVelocity;
+    e.coneRate[k] = rate.coneRate;
+    e.rates(L.spring(slot)) = rate.rate;
+  }
+}
+
+}  // namespace shearjam

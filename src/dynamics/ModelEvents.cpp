@@ -1,0 +1,116 @@
+#include "shearjam/dynamics/ModelEvents.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace shearjam {
+
+// Relative step inside the Coulomb cone taken by a sliding contact that sticks again.
+constexpr Real kStickMargin = 1e-3;
+
+Index ModelEvents::count() const {
+  return RootIndex::firstSpring + (springRoots() ? 2 * state_.layout().springCapacity : 0);
+}
+
+std::vector<int> ModelEvents::directions() const {
+  std::vector<int> d(count(), -1);
+  d[RootIndex::strainLimit] = +1;
+  return d;
+}
+
+void ModelEvents::evaluate(const Evaluation& e, const Real* y, Real* g) const {
+  // Jammed when both max|V| < v_th and |gdot| < gdot_th: the larger of the two log-ratios falls
+  // through zero (continuous, and log-scaled because both decay exponentially near jamming).
+  auto logRatio = [](Real v, Real threshold) { return std::log(std::max(v, Real(1e-300)) / threshold); };
+  g[RootIndex::jammed] = std::max(logRatio(e.maxNonaffineVelocity, settings_.velocityThreshold),
+                                  logRatio(std::abs(e.shearRate), settings_.rateThreshold));
+  g[RootIndex::strainLimit] = std::abs(e.strain - settings_.stageStartStrain) - settings_.maxStageStrain;
+  if (!springRoots()) return;
+  // Stick/slip switches (model.md §4), two functions per slot. A sticking spring has the slip
+  // function g = mu k_n (-h) - k_t |s| and the contact-onset function h; a sliding one the stick
+  // function below (-1 out of contact, so that a sliding contact that opens sticks again). A free
+  // slot sits at (-1, +1), which no owner or mode change turns into a spurious sign change.
+  const StateLayout& L = state_.layout();
+  const SpringSlots& slots = state_.slots();
+  for (Index slot = 0; slot < L.springCapacity; ++slot) {
+    g[RootIndex::firstSpring + 2 * slot] = -1;
+    g[RootIndex::firstSpring + 2 * slot + 1] = slots.owner(slot).i >= 0 ? -1 : 1;
+  }
+  const auto& slotOf = slots.slotOf();
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const Index slot = slotOf[k];
+    if (slot < 0) continue;
+    const Real s = y[L.spring(slot)];
+    if (state_.mode(slot) == SpringMode::Stick) {
+      g[RootIndex::firstSpring + 2 * slot] = springs_->slipMargin(e.pairs[k], s);
+      // At contact onset the cone has zero radius: g only touches zero there, from below, so it
+      // cannot see a contact that forms sliding (its spring then grew far outside the cone and the
+      // tangential force jumped at the next opening). The gap falling through zero can.
+      g[RootIndex::firstSpring + 2 * slot + 1] = e.pairs[k].gap;
+    } else if (NormalContact::inContact(e.pairs[k])) {
+      // A sliding spring sticks again when v_t turns inwards faster than the cone moves: the kink
+      // of the sliding rule, located here so that Newton never iterates across it.
+      const Real sign = s >= 0 ? 1 : -1;
+      g[RootIndex::firstSpring + 2 * slot + 1] = sign * e.slidingVelocity[k] - e.coneRate[k];
+    }
+  }
+}
+
+bool ModelEvents::applySpringRoots(const std::vector<int>& found, const Evaluation& e, std::vector<Real>& y,
+                                   Real springTolerance) {
+  if (!springRoots()) return false;
+  const StateLayout& L = state_.layout();
+  bool changed = false;
+  const auto& slotOf = state_.slots().slotOf();
+  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+    const Index slot = slotOf[k];
+    if (slot < 0) continue;
+    const SpringMode mode = state_.mode(slot);
+    const bool slipFound = found[RootIndex::firstSpring + 2 * slot] != 0;
+    const bool stickFound = found[RootIndex::firstSpring + 2 * slot + 1] != 0;
+    if (stickFound && mode == SpringMode::Slide && !NormalContact::inContact(e.pairs[k])) {
+      // A sliding contact opened (its stick function fell to -1): it sticks again, so that its
+      // re-touch is an onset with its own check. Not a slip switch; the spring relaxes out of
+      // contact. Modes change only here, when the protocol applies a step's roots.
+      state_.setMode(slot, SpringMode::Stick);
+      changed = true;
+    } else if (stickFound && mode == SpringMode::Stick) {
+      // A contact forms. Its spring starts at s = 0 (model.md §4), on the degenerate cone; it slides
+      // from the start when the surfaces move tangentially faster than the cone opens.
+      const PairGeometry& g = e.pairs[k];
+      PairVector pairRates;
+      pairRates << e.rates.segment<3>(3 * g.i), e.rates.segment<3>(3 * g.j);
+      const auto rate = springs_->contactRate(g, mode, y[L.spring(slot)], pairRates, e.shearRate);
+      Real& s = y[L.spring(slot)];
+      if (std::abs(rate.slidingVelocity) > rate.coneRate) {
+        state_.setMode(slot, SpringMode::Slide);
+        ++slipSwitches_;
+        // The sliding rule takes its direction from the sign of s.
+        s = (rate.slidingVelocity >= 0 ? 1 : -1) * std::numeric_limits<Real>::min();
+        changed = true;
+      } else if (std::abs(s) > springTolerance || g.gap == 0) {
+        // A spring left from an earlier contact is dropped. And CVODE cannot go on from a root
+        // function that is exactly zero (the gap's last bit): restart there.
+        s = 0;
+        changed = true;
+      }
+    } else if (slipFound && mode == SpringMode::Stick) {
+      state_.setMode(slot, SpringMode::Slide);
+      ++slipSwitches_;
+      // Put the spring exactly on the cone |k_t s| = mu F_n.
+      Real& s = y[L.spring(slot)];
+      s = springs_->onCone(e.pairs[k], s);
+      changed = true;
+    } else if (stickFound && mode == SpringMode::Slide) {
+      // Step just inside the cone, so that the sticking spring does not slip again at once
+      // (without this margin contacts chattered between the modes without progress).
+      state_.setMode(slot, SpringMode::Stick);
+      y[L.spring(slot)] *= 1 - kStickMargin;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace shearjam
