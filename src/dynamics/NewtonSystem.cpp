@@ -76,9 +76,7 @@ NewtonSystem::ContactBlock NewtonSystem::contactBlock(const PairGeometry& g, con
   b.ai = g.ai;
   b.aj = g.aj;
   b.slot = slot;
-  b.forceJacobian = J.force;
-  b.torqueJacobian = J.torque;
-  b.forceBySpring = J.bySpring;
+  b.J = J;
   return b;
 }
 
@@ -87,12 +85,12 @@ NewtonSystem::ContactBlock NewtonSystem::contactBlock(const PairGeometry& g, con
 void NewtonSystem::addRateGradient(const StateLayout& L, const Evaluation& e, const PairGeometry& g,
                                    const ContactBlock& b, Vec2 force, Real rateByStresslet) {
   const Eigen::VectorXd& Vh = e.velocityUnitRate;
-  const Eigen::Matrix2d& J = b.forceJacobian;
+  const Eigen::Matrix2d& J = b.J.force;
   Eigen::RowVector2d dW(0.5 * force.y, 0.5 * force.x);
   dW += 0.5 * (g.r.x * J.row(1) + g.r.y * J.row(0));
   const Eigen::RowVector2d dVF =
       (Eigen::Vector2d(Vh(3 * g.i), Vh(3 * g.i + 1)) - Eigen::Vector2d(Vh(3 * g.j), Vh(3 * g.j + 1))).transpose() * J +
-      (Vh(3 * g.i + 2) * g.ai + Vh(3 * g.j + 2) * g.aj) * b.torqueJacobian;
+      (Vh(3 * g.i + 2) * g.ai + Vh(3 * g.j + 2) * g.aj) * b.J.torque;
   const Eigen::RowVector2d dr = rateByStresslet * (dW - dVF);
   gradient_(L.x(g.j)) += dr(0);
   gradient_(L.y(g.j)) += dr(1);
@@ -100,7 +98,7 @@ void NewtonSystem::addRateGradient(const StateLayout& L, const Evaluation& e, co
   gradient_(L.y(g.i)) -= dr(1);
   gradient_(L.strain()) += -g.image * boxHeight_ * dr(0);
   if (b.slot >= 0) {
-    const PairVector& dFds = b.forceBySpring;
+    const PairVector& dFds = b.J.bySpring;
     const Real dWds = 0.5 * (g.r.x * dFds(1) + g.r.y * dFds(0));
     PairVector vh;
     vh << Vh.segment<3>(3 * g.i), Vh.segment<3>(3 * g.j);
@@ -110,11 +108,11 @@ void NewtonSystem::addRateGradient(const StateLayout& L, const Evaluation& e, co
 
 // An acted-on pair's part of d F / d gamma, through the image shift: dr/dgamma = -m L_y x_hat.
 void NewtonSystem::addForceByStrain(const PairGeometry& g, const ContactBlock& b) {
-  const Eigen::Vector2d dFi = -g.image * boxHeight_ * b.forceJacobian.col(0);
+  const Eigen::Vector2d dFi = -g.image * boxHeight_ * b.J.force.col(0);
   forceByStrain_.segment<2>(3 * g.i) += dFi;
   forceByStrain_.segment<2>(3 * g.j) -= dFi;
-  forceByStrain_(3 * g.i + 2) += -g.image * boxHeight_ * g.ai * b.torqueJacobian(0);
-  forceByStrain_(3 * g.j + 2) += -g.image * boxHeight_ * g.aj * b.torqueJacobian(0);
+  forceByStrain_(3 * g.i + 2) += -g.image * boxHeight_ * g.ai * b.J.torque(0);
+  forceByStrain_(3 * g.j + 2) += -g.image * boxHeight_ * g.aj * b.J.torque(0);
 }
 
 // The spring row of slot `slot`, owned by listed pair k: out of contact it relaxes; in contact the
@@ -160,16 +158,16 @@ void NewtonSystem::emitEntries(Real gamma, Emit&& emit) const {
       for (int c = 0; c < 2; ++c)
         for (int r = 0; r < 2; ++r)
           for (int q = 0; q < 2; ++q)
-            emit(rows[a] + r, rows[c] + q, -gamma * sign[a][c] * b.forceJacobian(r, q));
+            emit(rows[a] + r, rows[c] + q, -gamma * sign[a][c] * b.J.force(r, q));
     // Torque rows (the engagement ramp): dT_a/dx_j = a_a tJ = -dT_a/dx_i for both a.
     const Real radius[2] = {b.ai, b.aj}, colSign[2] = {-1, 1};
     for (int a = 0; a < 2; ++a)
       for (int c = 0; c < 2; ++c)
         for (int q = 0; q < 2; ++q)
-          emit(rows[a] + 2, rows[c] + q, -gamma * colSign[c] * radius[a] * b.torqueJacobian(q));
+          emit(rows[a] + 2, rows[c] + q, -gamma * colSign[c] * radius[a] * b.J.torque(q));
     if (b.slot >= 0)
       for (int a = 0; a < 2; ++a)
-        for (int r = 0; r < 3; ++r) emit(rows[a] + r, np + b.slot, -gamma * b.forceBySpring(3 * a + r));
+        for (int r = 0; r < 3; ++r) emit(rows[a] + r, np + b.slot, -gamma * b.J.bySpring(3 * a + r));
   }
   // Spring rows.
   for (Index s = 0; s < springs_; ++s) {

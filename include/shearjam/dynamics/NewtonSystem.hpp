@@ -47,9 +47,7 @@ class NewtonSystem {
   struct ContactBlock {
     int i = 0, j = 0;
     Index slot = -1;
-    Eigen::Matrix2d forceJacobian = Eigen::Matrix2d::Zero();  // d(F on i)/d(r_ij)
-    PairVector forceBySpring = PairVector::Zero();           // d(F_i, T_i, F_j, T_j)/ds
-    Eigen::RowVector2d torqueJacobian = Eigen::RowVector2d::Zero();  // d(T_a / a_a)/d(r_ij), same for i, j
+    PairForceJacobian J;  // the acting terms' derivatives of the pair's direct force
     Real ai = 0, aj = 0;
     int image = 0;
   };
