@@ -73,12 +73,6 @@ void StateStore::restore(const std::vector<SpringRecord>& records, const std::ve
   }
 }
 
-Real StateStore::springValue(const Real* y, std::size_t pairIndex) const {
-  if (!springs_) return 0;
-  const Index slot = slots_.slotOf()[pairIndex];
-  return slot >= 0 ? y[layout_.spring(slot)] : 0;
-}
-
 SpringView StateStore::springView(const Real* y) const {
   if (!springs_) return {};
   return {&slots_.slotOf(), y + layout_.spring(0)};

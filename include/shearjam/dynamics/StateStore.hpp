@@ -48,8 +48,6 @@ class StateStore {
   // out of contact).
   void restore(const std::vector<SpringRecord>& records, const std::vector<PairIndex>& pairs, std::vector<Real>& y);
 
-  // Spring value of listed pair k at y (0 without springs or without a slot).
-  Real springValue(const Real* y, std::size_t pairIndex) const;
   // Every listed pair's spring at y, for the direct terms.
   SpringView springView(const Real* y) const;
   SpringMode mode(Index slot) const { return modes_.empty() ? SpringMode::Stick : modes_[slot]; }

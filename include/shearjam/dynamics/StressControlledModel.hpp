@@ -82,8 +82,6 @@ class StressControlledModel final : public integrate::OdeSystem {
   const ResistanceMatrix& resistance() const { return resistance_; }
   const std::vector<ResistanceCoefficients>& pairCoefficients() const { return coefficients_; }
   SpringMode springMode(Index slot) const { return state_.mode(slot); }
-  // Spring value of listed pair k at y (0 without friction or without a slot).
-  Real springValue(const Real* y, std::size_t pairIndex) const { return state_.springValue(y, pairIndex); }
   // Every listed pair's spring at y, as the direct terms read it.
   SpringView springView(const Real* y) const { return state_.springView(y); }
   long factorizations() const;

@@ -14,7 +14,6 @@
 
 #include <Eigen/Core>
 
-#include "shearjam/core/SymTensor2.hpp"
 #include "shearjam/physics/PairGeometry.hpp"
 #include "shearjam/physics/PairVectors.hpp"
 
