@@ -47,9 +47,7 @@ class NewtonSystem {
   struct ContactBlock {
     int i = 0, j = 0;
     Index slot = -1;
-    Eigen::Matrix2d forceJacobian = Eigen::Matrix2d::Zero();  // d(F on i)/d(r_ij)
-    PairVector forceBySpring = PairVector::Zero();           // d(F_i, T_i, F_j, T_j)/ds
-    Eigen::RowVector2d torqueJacobian = Eigen::RowVector2d::Zero();  // d(T_a / a_a)/d(r_ij), same for i, j
+    PairForceJacobian J;  // the acting terms' derivatives of the pair's direct force
     Real ai = 0, aj = 0;
     int image = 0;
   };
@@ -64,14 +62,12 @@ class NewtonSystem {
   };
   // The steps of linearise.
   void freezeHydrodynamics(const StressControlledModel& model, const Evaluation& e, long patternVersion);
-  void contactPart(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g, ContactBlock& b,
-                   Vec2& force) const;
-  ContactBlock contactBlock(const StressControlledModel& model, const Evaluation& e, const PairGeometry& g,
-                            Index slot, Vec2& force) const;
+  static ContactBlock contactBlock(const PairGeometry& g, const PairForceJacobian& J, Index slot);
   void addRateGradient(const StateLayout& L, const Evaluation& e, const PairGeometry& g, const ContactBlock& b,
                        Vec2 force, Real rateByStresslet);
   void addForceByStrain(const PairGeometry& g, const ContactBlock& b);
-  SpringRow springRow(const StressControlledModel& model, const Evaluation& e, std::size_t k, Index slot) const;
+  SpringRow springRow(const TangentialSpringTerm& springs, const StressControlledModel& model, const Evaluation& e,
+                      std::size_t k, Index slot) const;
 
   template <class Emit>
   void emitEntries(Real gamma, Emit&& emit) const;
