@@ -1,5 +1,6 @@
 // shearjam sweep: the shipped smoke sweep expands into four runs, runs them on two workers and
-// aggregates one row per run and stage; a second call runs nothing; a run removed (as if the
+// aggregates one row per run and stage; a second call runs nothing, also when an earlier version
+// wrote its cases; a run removed (as if the
 // sweep had been interrupted before it) is the only one run again; a sweep stopped by Ctrl-C
 // resumes its interrupted runs; bad sweep files are refused naming the file, [sweep] and the
 // offending run before any work.
@@ -109,6 +110,20 @@ TEST_F(Sweep, SmokeSweepRunsResumesAndAggregates) {
   ASSERT_EQ(shearjam("sweep '" + smoke + "' --out out --jobs 2"), 0) << err_;
   EXPECT_NE(err_.find("4 runs, 1 to run"), std::string::npos) << err_;
   EXPECT_EQ(readTable(dir_ / "out" / "sweep.tsv"), table);
+
+  // A case written by an earlier version, which did not have some key yet (its default then is
+  // what the run used), is the same case; a changed value is not.
+  const fs::path caseFile = dir_ / "out" / "cases" / (table[1][column("name")] + ".ini");
+  std::string text = readFile(caseFile);
+  const std::size_t line = text.find("max_stage_time =");
+  ASSERT_NE(line, std::string::npos);
+  text.erase(line, text.find('\n', line) - line + 1);
+  std::ofstream(caseFile) << text;
+  ASSERT_EQ(shearjam("sweep '" + smoke + "' --out out --jobs 2"), 0) << err_;
+  EXPECT_NE(err_.find("4 runs, 0 to run"), std::string::npos) << err_;
+  std::ofstream(caseFile) << text.replace(text.find("particles = 32"), 14, "particles = 33");
+  EXPECT_EQ(shearjam("sweep '" + smoke + "' --out out --jobs 2"), 2);
+  EXPECT_NE(err_.find("has results for another case"), std::string::npos) << err_;
 }
 
 // Ctrl-C reaches the sweep and its workers (one process group): the worker's run writes a summary
@@ -129,9 +144,11 @@ TEST_F(Sweep, RunsInterruptedByCtrlCAreResumedNotSkipped) {
   }
   setpgid(pid, pid);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-  while (!fs::exists(run / "checkpoint.json") && std::chrono::steady_clock::now() < deadline)
+  // The time series appears with the first periodic checkpoint, once the run integrates and its
+  // signal handlers are in place (the checkpoint of the initial state comes before them).
+  while (!fs::exists(run / "timeseries.tsv") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ASSERT_TRUE(fs::exists(run / "checkpoint.json")) << "no checkpoint within 5 minutes";
+  ASSERT_TRUE(fs::exists(run / "timeseries.tsv")) << "no periodic checkpoint within 5 minutes";
   kill(-pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);

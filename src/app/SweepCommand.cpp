@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "shearjam/app/CaseSchema.hpp"
 #include "shearjam/app/CommandLine.hpp"
 #include "shearjam/app/Commands.hpp"
 #include "shearjam/app/SweepPlan.hpp"
 #include "shearjam/app/SweepTable.hpp"
 #include "shearjam/app/WorkerPool.hpp"
 #include "shearjam/core/Errors.hpp"
+#include "shearjam/io/CaseParser.hpp"
 #include "shearjam/io/NumberText.hpp"
 #include "shearjam/io/TextFile.hpp"
 
@@ -77,13 +79,24 @@ SweepTableCounts writeAndReportTable(const fs::path& dir, const std::vector<Swee
   return n;
 }
 
+// Whether the case written for a run earlier has the values the sweep gives now. Compared as
+// values under today's schema, not as text: a later version that declares a new key writes it
+// into every resolved case, and an earlier run read with it gets the key's default, which is what
+// it ran with (a key the schema no longer knows makes the old case unreadable: changed).
+bool sameCase(const std::string& oldText, const std::string& name, const std::string& newText) {
+  try {
+    return io::parseCaseText(oldText, name, caseSchema(), {}).sameValues(io::parseCaseText(newText, name, caseSchema(), {}));
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 // A run whose case changed since its results were written must not be taken as finished.
 void refuseChangedCases(const fs::path& dir, const std::vector<SweepTask>& tasks) {
   for (const SweepTask& t : tasks) {
     const fs::path c = taskCase(dir, t);
     if (!fs::exists(c) || !fs::exists(taskRun(dir, t) / "run.json")) continue;
-    const std::string old = io::readTextFile(c, "sweep case");
-    if (old.find(t.caseText) == std::string::npos)
+    if (!sameCase(io::readTextFile(c, "sweep case"), t.name, t.caseText))
       throw InputError(dir.string() + ": the run " + t.name +
                        " has results for another case than the sweep file gives now; use a new --out");
   }
