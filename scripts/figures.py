@@ -12,7 +12,8 @@ fig4 for one run) or a sweep folder with sweep.tsv (fig3 ... fig6, and fig4 pool
         reversal and the time-averaged Z of unjammed runs against phi, with Z = 3; sigma_xy/P of the
         first jammed state against phi (Fig. 3).
   fig4  stressed particles (P_i > <P>) of the first and second jammed states superposed by id, for a
-        run; polar histograms of the contacts between stressed particles (Fig. 4).
+        run; polar histograms of the contacts between stressed particles (Fig. 4), pooled over the
+        seeds of a sweep for three area fractions (--phi chooses them).
   fig5  phi closest to 0.80: gamma_J^(1) and Z of the first jammed state against mu (Fig. 5).
   fig6  mu = 0 sweep: as fig3 a-b, with Z = 4 (Fig. 6).
 
@@ -223,7 +224,7 @@ def polar(ax, counts, label):
            label=label)
 
 
-def fig4(source, fig):
+def fig4(source, fig, phis=None):
     fig.set_size_inches(10, 5)
     if os.path.exists(os.path.join(source, "sweep.tsv")):
         runs = by_run(sweep_rows(source))
@@ -238,7 +239,14 @@ def fig4(source, fig):
                 pooled[number(stages[0]["area_fraction"])] = [x + y for x, y in zip(acc, h)]
         if not pooled:
             fail(source + ": no jammed mu = inf run with an orientation histogram")
-        chosen = sorted(pooled)[:: max(1, len(pooled) // 3)][:3]
+        if phis:
+            missing = [p for p in phis if p not in pooled]
+            if missing:
+                fail(source + ": no jammed mu = inf run with an orientation histogram at phi = " +
+                     ", ".join("%g" % p for p in missing))
+            chosen = phis
+        else:
+            chosen = sorted(pooled)[:: max(1, len(pooled) // 3)][:3]
         for k, phi in enumerate(chosen):
             polar(fig.add_subplot(1, len(chosen), k + 1, projection="polar"), pooled[phi], r"$\phi$ = %g" % phi)
             fig.axes[-1].set_title(r"$\phi$ = %g" % phi)
@@ -276,11 +284,16 @@ def main():
     parser.add_argument("figure", choices=sorted(FIGURES))
     parser.add_argument("source")
     parser.add_argument("--out", required=True, help="PREFIX: writes PREFIX.png and PREFIX.pdf")
+    parser.add_argument("--phi", type=float, nargs="+",
+                        help="fig4 of a sweep: the area fractions to pool (default: up to three, evenly spread)")
     args = parser.parse_args()
     if not os.path.isdir(args.source):
         fail(args.source + ": not a folder (a run or sweep folder)")
     fig = plt.figure(figsize=(7, 8) if args.figure == "fig2" else (9, 4), constrained_layout=True)
-    FIGURES[args.figure](args.source, fig)
+    if args.figure == "fig4":
+        fig4(args.source, fig, args.phi)
+    else:
+        FIGURES[args.figure](args.source, fig)
     for ext in ("png", "pdf"):
         fig.savefig(args.out + "." + ext, dpi=150)
     print("wrote %s.png and %s.pdf" % (args.out, args.out))
