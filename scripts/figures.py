@@ -107,7 +107,7 @@ def jammed(stages, k):
     return k in stages and stages[k]["jammed"] == "1"
 
 
-def fig2(source, fig):
+def fig2(source, fig, options):
     rows = read_tsv(os.path.join(source, "timeseries.tsv"))
     t = [number(r["time"]) for r in rows]
     panels = [("sigma_xy", r"$\sigma_{xy}$", False), ("strain", r"$\gamma$", False),
@@ -146,7 +146,7 @@ def phi_panels(a, b, runs, isostatic):
     b.legend()
 
 
-def fig3(source, fig):
+def fig3(source, fig, options):
     runs = {k: v for k, v in by_run(sweep_rows(source)).items() if math.isinf(friction_value(v[0]["friction"]))}
     if not runs:
         fail(source + ": no mu = inf runs in sweep.tsv")
@@ -159,7 +159,7 @@ def fig3(source, fig):
     c.set_ylabel(r"$\sigma_{xy}/P$")
 
 
-def fig6(source, fig):
+def fig6(source, fig, options):
     runs = {k: v for k, v in by_run(sweep_rows(source)).items() if friction_value(v[0]["friction"]) == 0}
     if not runs:
         fail(source + ": no mu = 0 runs in sweep.tsv")
@@ -168,7 +168,7 @@ def fig6(source, fig):
     fig.suptitle(r"$\mu = 0$")
 
 
-def fig5(source, fig):
+def fig5(source, fig, options):
     runs = by_run(sweep_rows(source))
     phis = sorted({number(s[0]["area_fraction"]) for s in runs.values()})
     phi = min(phis, key=lambda p: abs(p - 0.80))
@@ -224,7 +224,8 @@ def polar(ax, counts, label):
            label=label)
 
 
-def fig4(source, fig, phis=None):
+def fig4(source, fig, options):
+    phis = options.phi
     fig.set_size_inches(10, 5)
     if os.path.exists(os.path.join(source, "sweep.tsv")):
         runs = by_run(sweep_rows(source))
@@ -290,10 +291,7 @@ def main():
     if not os.path.isdir(args.source):
         fail(args.source + ": not a folder (a run or sweep folder)")
     fig = plt.figure(figsize=(7, 8) if args.figure == "fig2" else (9, 4), constrained_layout=True)
-    if args.figure == "fig4":
-        fig4(args.source, fig, args.phi)
-    else:
-        FIGURES[args.figure](args.source, fig)
+    FIGURES[args.figure](args.source, fig, args)  # each figure reads the options it has
     for ext in ("png", "pdf"):
         fig.savefig(args.out + "." + ext, dpi=150)
     print("wrote %s.png and %s.pdf" % (args.out, args.out))

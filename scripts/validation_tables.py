@@ -40,9 +40,11 @@ def main():
     if len(sys.argv) < 2:
         sys.stderr.write(__doc__)
         sys.exit(2)
-    runs = {}
+    runs, folder = {}, {}
     for source in sys.argv[1:]:
-        runs.update(by_run(sweep_rows(source)))
+        these = by_run(sweep_rows(source))
+        runs.update(these)
+        folder.update({name: source for name in these})
     groups = {}
     for stages in runs.values():
         if 0 in stages:
@@ -65,20 +67,20 @@ def main():
               f"| {strain_cell([abs(number(s[1]['strain'])) for s in reversed_ if jammed(s, 1)])} "
               f"| {cell([number(s[0]['Z_time_average']) for s in members if not jammed(s, 0)])} "
               f"| {overlap:.4f} |")
-    anisotropy_table(sys.argv[1:])
+    anisotropy_table(runs, folder)
 
 
-def anisotropy_table(sources):
+def anisotropy_table(runs, folder):
+    """runs: {name: stages}; folder: {name: the sweep folder holding the run}."""
     pooled = {}
-    for source in sources:
-        for stages in by_run(sweep_rows(source)).values():
-            if not (0 in stages and jammed(stages, 0) and math.isinf(friction_value(stages[0]["friction"]))):
-                continue
-            summary = json.load(open(os.path.join(source, "runs", stages[0]["name"], "summary.json")))
-            h = summary["stages"][0].get("orientation_histogram") or []
-            phi = number(stages[0]["area_fraction"])
-            acc = pooled.setdefault(phi, [0] * len(h))
-            pooled[phi] = [x + y for x, y in zip(acc, h)]
+    for name, stages in runs.items():
+        if not (0 in stages and jammed(stages, 0) and math.isinf(friction_value(stages[0]["friction"]))):
+            continue
+        summary = json.load(open(os.path.join(folder[name], "runs", name, "summary.json")))
+        h = summary["stages"][0].get("orientation_histogram") or []
+        phi = number(stages[0]["area_fraction"])
+        acc = pooled.setdefault(phi, [0] * len(h))
+        pooled[phi] = [x + y for x, y in zip(acc, h)]
     if not pooled:
         return
     print()

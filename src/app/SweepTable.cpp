@@ -26,6 +26,15 @@ std::string cell(const io::Json& stage, const char* key) {
   return "";
 }
 
+// Counts a run that has no stage rows, and gives its status word.
+const char* countUnfinished(RunState state, SweepTableCounts& counts) {
+  switch (state) {
+    case RunState::Failed: ++counts.failed; return "failed";
+    case RunState::Interrupted: ++counts.interrupted; return "interrupted";
+    default: ++counts.missing; return "missing";
+  }
+}
+
 }  // namespace
 
 RunState runState(const fs::path& run) {
@@ -56,8 +65,7 @@ SweepTableCounts writeSweepTable(const fs::path& dir, const std::vector<SweepTas
       }
       continue;
     }
-    ++(state == RunState::Failed ? counts.failed : state == RunState::Interrupted ? counts.interrupted : counts.missing);
-    text += lead + (state == RunState::Failed ? "failed" : state == RunState::Interrupted ? "interrupted" : "missing") + "\t";
+    text += lead + countUnfinished(state, counts) + "\t";
     for (std::size_t k = 0; k < std::size(kStageColumns); ++k) text += "\t";
     text += "\n";
   }

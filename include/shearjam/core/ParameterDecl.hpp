@@ -40,29 +40,15 @@ struct ParameterDecl {
 inline ParameterDecl realParameter(std::string section, std::string key, std::string unit, std::string defaultValue,
                                    std::optional<double> min, std::optional<double> max, std::string help,
                                    bool minExclusive = false) {
-  ParameterDecl d;
-  d.section = std::move(section);
-  d.key = std::move(key);
-  d.type = ParamType::Real;
-  d.unit = std::move(unit);
-  d.defaultValue = std::move(defaultValue);
-  d.min = min;
-  d.max = max;
-  d.minExclusive = minExclusive;
-  d.help = std::move(help);
-  return d;
+  return {.section = std::move(section), .key = std::move(key), .type = ParamType::Real, .unit = std::move(unit),
+          .defaultValue = std::move(defaultValue), .min = min, .max = max, .minExclusive = minExclusive,
+          .help = std::move(help)};
 }
 
 inline ParameterDecl choiceParameter(std::string section, std::string key, std::string defaultValue,
                                      std::vector<std::string> choices, std::string help) {
-  ParameterDecl d;
-  d.section = std::move(section);
-  d.key = std::move(key);
-  d.type = ParamType::Choice;
-  d.defaultValue = std::move(defaultValue);
-  d.choices = std::move(choices);
-  d.help = std::move(help);
-  return d;
+  return {.section = std::move(section), .key = std::move(key), .type = ParamType::Choice,
+          .defaultValue = std::move(defaultValue), .choices = std::move(choices), .help = std::move(help)};
 }
 
 inline ParameterDecl integerParameter(std::string section, std::string key, std::string defaultValue, double min,
