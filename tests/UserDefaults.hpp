@@ -29,7 +29,7 @@ inline Scene withUserEffects(Scene geometry, const std::vector<std::string>& ove
   geometry.lubrication = user.lubrication;
   geometry.contact = user.contact;
   geometry.friction = user.friction;
-  geometry.repulsion = user.repulsion;
+  geometry.optional = user.optional;
   return geometry;
 }
 

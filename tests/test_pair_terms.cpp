@@ -32,7 +32,7 @@ TEST(ActiveTerms, AnEffectThatIsOffIsNotListed) {
   EXPECT_EQ(off.springs(), nullptr);
   EXPECT_EQ(off.find<RepulsionTerm>(), nullptr);
   EXPECT_NE(off.find<NormalContactTerm>(), nullptr);
-  EXPECT_FALSE(off.hasSource(StressSource::Repulsion));
+  EXPECT_FALSE(off.hasSource(StressSource::NonContact));
   // The pair list's range: the longest of the listed terms' (contacts alone need none beyond the skin).
   EXPECT_EQ(off.reducedRange(1), 0.0);
   const ActiveTerms on(testing::userDefaults({"effects.repulsion=on", "repulsion.length=0.05"}).scene);
@@ -75,7 +75,7 @@ TEST(DirectForces, ThePairForceIsTheSumOfTheTermsAndFcIsItsAssembly) {
       if (term->acts(g)) sum += term->force(springs.of(g, k));
     EXPECT_EQ(e.direct.pair[k].total, sum) << "pair " << k;  // the same sum, in the same order
     contacts += e.direct.pair[k].actedOnBy(StressSource::Contact);
-    repelling += e.direct.pair[k].actedOnBy(StressSource::Repulsion);
+    repelling += e.direct.pair[k].actedOnBy(StressSource::NonContact);
     assembled.segment<3>(3 * g.i) += sum.head<3>();
     assembled.segment<3>(3 * g.j) += sum.tail<3>();
   }

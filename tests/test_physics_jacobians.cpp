@@ -22,6 +22,7 @@
 #include "TestScenes.hpp"
 #include "shearjam/dynamics/NewtonSystem.hpp"
 #include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/physics/Repulsion.hpp"
 
 namespace shearjam {
 namespace {
@@ -155,7 +156,7 @@ Frozen makeFrozen(bool lubrication, int n, Real strain, Real imposed, Real engag
     if (!lubrication) scene.lubrication.reset();
     // lambda = 0.02 a, not the default 0.05: its range of 30 lambda must fit the 16-disc box's pair list.
     if (repulsion)
-      scene.repulsion = testing::userDefaults({"effects.repulsion=on", "repulsion.length=0.02"}).scene.repulsion;
+      scene.optional = testing::userDefaults({"effects.repulsion=on", "repulsion.length=0.02"}).scene.optional;
     scene.friction->engagementOverlap = engagement;
     scene.skin = 0.3;
     std::vector<Vec2> x =

@@ -8,6 +8,7 @@
 #include "TestScenes.hpp"
 #include "shearjam/dynamics/StressBreakdown.hpp"
 #include "shearjam/dynamics/StressScale.hpp"
+#include "shearjam/physics/Repulsion.hpp"
 
 namespace shearjam {
 namespace {
@@ -84,7 +85,7 @@ TEST(RepulsionInTheModel, ForcesAndStressOfOnePair) {
   scene.radius = {1, 1.4};
   scene = testing::withUserEffects(scene, {"effects.lubrication=off", "effects.contact=off", "effects.friction=off",
                                            "effects.repulsion=on", "repulsion.force=2", "repulsion.length=0.05"});
-  ASSERT_TRUE(scene.repulsion);
+  ASSERT_TRUE(scene.optionalEffect("repulsion"));
   StressControlledModel model(scene);
   const Real h = 0.03, angle = 0.9;
   const Vec2 n{std::cos(angle), std::sin(angle)};
@@ -105,11 +106,11 @@ TEST(RepulsionInTheModel, ForcesAndStressOfOnePair) {
   const Real toStress = stressletToStress(model.box().area());
   EXPECT_NEAR(e.shearRate, sigma - toStress * Wxy, 1e-12);
   const StressBreakdown s = computeStress(model, e);
-  EXPECT_NEAR(s.repulsion.xy, toStress * Wxy, 1e-14);
-  EXPECT_NEAR(s.repulsion.xx, -toStress * F * r.x * n.x, 1e-14);
-  EXPECT_NEAR(s.repulsion.yy, -toStress * F * r.y * n.y, 1e-14);
+  EXPECT_NEAR(s.nonContact.xy, toStress * Wxy, 1e-14);
+  EXPECT_NEAR(s.nonContact.xx, -toStress * F * r.x * n.x, 1e-14);
+  EXPECT_NEAR(s.nonContact.yy, -toStress * F * r.y * n.y, 1e-14);
   EXPECT_EQ(s.contact.xy, 0.0);
-  EXPECT_NEAR(s.rateIndependent.xy, s.repulsion.xy, 1e-15);
+  EXPECT_NEAR(s.rateIndependent.xy, s.nonContact.xy, 1e-15);
   // The stress balance holds with the repulsion in it.
   EXPECT_NEAR(s.total.xy, sigma, 1e-12);
   // Repulsion pushes the pair apart: a positive pressure.
@@ -136,12 +137,14 @@ TEST(RepulsionInTheModel, PairListCoversItsRange) {
 // pair at a small gap feels nothing: gdot is the imposed stress exactly.
 TEST(RepulsionSwitch, OffMeansNothingIsComputed) {
   const app::RunSetup user = testing::userDefaults();
-  EXPECT_FALSE(user.scene.repulsion);
+  EXPECT_EQ(user.scene.optionalEffect("repulsion"), nullptr);
   EXPECT_THROW(testing::userDefaults({"repulsion.force=2"}), InputError);
   const app::RunSetup on = testing::userDefaults({"effects.repulsion=on", "repulsion.force=3", "repulsion.length=0.1"});
-  ASSERT_TRUE(on.scene.repulsion);
-  EXPECT_EQ(on.scene.repulsion->force, 3.0);
-  EXPECT_EQ(on.scene.repulsion->length, 0.1);
+  const ActiveTerms terms(on.scene);
+  const RepulsionTerm* term = terms.find<RepulsionTerm>();
+  ASSERT_NE(term, nullptr);
+  EXPECT_EQ(term->law().parameters().force, 3.0);
+  EXPECT_EQ(term->law().parameters().length, 0.1);
 
   Scene scene;
   scene.lx = scene.ly = 20;
@@ -154,7 +157,7 @@ TEST(RepulsionSwitch, OffMeansNothingIsComputed) {
   const Evaluation& e = model.evaluate(y.data());
   EXPECT_EQ(e.contactForce.norm(), 0.0);
   EXPECT_EQ(e.shearRate, 0.4);
-  EXPECT_EQ(computeStress(model, e).repulsion.xy, 0.0);
+  EXPECT_EQ(computeStress(model, e).nonContact.xy, 0.0);
 }
 
 }  // namespace

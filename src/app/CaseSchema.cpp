@@ -1,5 +1,8 @@
 #include "shearjam/app/CaseSchema.hpp"
 
+#include <stdexcept>
+#include <string_view>
+
 #include "shearjam/app/Checkpoint.hpp"
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/dynamics/StressControlledModel.hpp"
@@ -8,7 +11,7 @@
 #include "shearjam/io/Case.hpp"
 #include "shearjam/physics/Lubrication.hpp"
 #include "shearjam/physics/NormalContact.hpp"
-#include "shearjam/physics/Repulsion.hpp"
+#include "shearjam/physics/OptionalEffect.hpp"
 #include "shearjam/physics/TangentialSpring.hpp"
 #include "shearjam/protocol/StagePlan.hpp"
 
@@ -17,7 +20,7 @@ namespace {
 
 using io::ParamType;
 
-bool on(const io::Case& c, const char* effect) { return c.boolean("effects", effect); }
+bool on(const io::Case& c, std::string_view effect) { return c.boolean("effects", effect); }
 
 io::Schema build() {
   io::Schema s;
@@ -31,8 +34,9 @@ io::Schema build() {
                 "effects.friction = <mu>|inf", [](const io::Case& c) {
                   return c.offOrRealOrInfinity("effects", "friction").has_value() && on(c, "contact");
                 }});
-  s.addSection({"repulsion", "Short-range repulsion F_R exp(-h / lambda) (model.md §4).", "effects.repulsion = on",
-                [](const io::Case& c) { return on(c, "repulsion"); }});
+  for (const OptionalEffect& e : optionalEffects())
+    s.addSection({e.name, e.sectionHelp, "effects." + e.name + " = on",
+                  [name = e.name](const io::Case& c) { return on(c, name); }});
   s.addSection({"protocol", "The stress programme (model.md §7).", "", {}});
   s.addSection({"integrator", "Time integration: CVODE (BDF, the default) or explicit Euler.", "", {}});
   s.addSection({"output", "What is written, and how often.", "", {}});
@@ -49,22 +53,15 @@ io::Schema build() {
   }
   for (const auto& d : pairListParameters()) s.add(d);
 
-  // The on/off switches of the effects (friction, which also takes a value, follows).
-  struct EffectSwitch {
-    const char* key;
-    const char* defaultValue;
-    const char* what;
+  // The on/off switches of the effects, the optional ones off (friction, which also takes a value,
+  // follows).
+  const auto addSwitch = [&s](const std::string& key, const char* defaultValue, const std::string& what) {
+    s.add({.section = "effects", .key = key, .type = ParamType::Boolean, .defaultValue = defaultValue,
+           .help = "switch " + what + " on or off"});
   };
-  for (const EffectSwitch& e : {EffectSwitch{"lubrication", "on", "lubrication"}, EffectSwitch{"contact", "on", "contact"},
-                                EffectSwitch{"repulsion", "off", "the short-range repulsion between the surfaces"}}) {
-    io::ParameterDecl d;
-    d.section = "effects";
-    d.key = e.key;
-    d.type = ParamType::Boolean;
-    d.defaultValue = e.defaultValue;
-    d.help = std::string("switch ") + e.what + " on or off";
-    s.add(d);
-  }
+  addSwitch("lubrication", "on", "lubrication");
+  addSwitch("contact", "on", "contact");
+  for (const OptionalEffect& e : optionalEffects()) addSwitch(e.name, "off", e.what);
   {
     io::ParameterDecl d;
     d.section = "effects";
@@ -77,8 +74,17 @@ io::Schema build() {
     s.add(d);
   }
   // Every other key is declared by the component that owns it.
-  for (const auto& list : {lubricationParameters(), normalContactParameters(), tangentialSpringParameters(), repulsionParameters(),
-                           stagePlanParameters(), integrate::integratorParameters(), toleranceParameters(),
+  for (const auto& list : {lubricationParameters(), normalContactParameters(), tangentialSpringParameters()})
+    for (const auto& d : list) s.add(d);
+  for (const OptionalEffect& e : optionalEffects())
+    for (const ParameterDecl& d : e.parameters) {
+      // RunSetup reads an optional effect's keys as reals from its own section.
+      if (d.section != e.name || d.type != ParamType::Real || !d.defaultValue)
+        throw std::logic_error("optional effect " + e.name + ": [" + d.section + "] " + d.key +
+                               " must be a real key of its own section with a default");
+      s.add(d);
+    }
+  for (const auto& list : {stagePlanParameters(), integrate::integratorParameters(), toleranceParameters(),
                            recorderParameters(), checkpointParameters()})
     for (const auto& d : list) s.add(d);
   return s;

@@ -31,8 +31,12 @@ RunSetup setupFromCase(const io::Case& c) {
   } else if (mu) {
     throw InputError(c.sourceName() + ": [effects] friction: friction needs contacts (effects.contact = on) or friction = off");
   }
-  if (c.boolean("effects", "repulsion"))
-    s.scene.repulsion = RepulsionParameters{c.real("repulsion", "force"), c.real("repulsion", "length")};
+  for (const OptionalEffect& effect : optionalEffects())
+    if (c.boolean("effects", effect.name)) {
+      EffectValues values;
+      for (const ParameterDecl& d : effect.parameters) values.set(d.key, c.real(d.section, d.key));
+      s.scene.optional.push_back({&effect, std::move(values)});
+    }
   s.integrator.method = integrate::methodNamed(c.string("integrator", "method"));
   s.integrator.maxDisplacement = c.real("integrator", "max_displacement");
   if (s.integrator.method == integrate::Method::ExplicitEuler)

@@ -1,15 +1,16 @@
 #include "shearjam/dynamics/ActiveTerms.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/physics/NormalContact.hpp"
-#include "shearjam/physics/Repulsion.hpp"
 
 namespace shearjam {
 
-// The registry of effects: one line each. The order of the direct terms is the order in which a
-// pair's forces are summed (normal contact, spring, repulsion), which fixes the results' last bits.
+// The effects the model is built around, one line each, then the optional direct effects of the
+// scene (physics/OptionalEffects.cpp lists them). The order of the direct terms is the order in which
+// a pair's forces are summed (normal contact, spring, the optional ones), which fixes the last bits.
 ActiveTerms::ActiveTerms(const Scene& scene) {
   if (scene.lubrication) lubrication_ = std::make_unique<const Lubrication>(*scene.lubrication);
   if (scene.contact) direct_.push_back(std::make_unique<const NormalContactTerm>(*scene.contact));
@@ -19,7 +20,12 @@ ActiveTerms::ActiveTerms(const Scene& scene) {
     springs_ = springs.get();
     direct_.push_back(std::move(springs));
   }
-  if (scene.repulsion) direct_.push_back(std::make_unique<const RepulsionTerm>(*scene.repulsion));
+  for (const OptionalEffectSetting& o : scene.optional) {
+    std::unique_ptr<const DirectPairTerm> term = o.effect->makeTerm(o.values);
+    if (term->stressSource() != StressSource::NonContact)
+      throw std::logic_error(std::string(term->name()) + ": an optional effect's stresslet is not a contact's");
+    direct_.push_back(std::move(term));
+  }
 }
 
 std::vector<std::string_view> ActiveTerms::names() const {

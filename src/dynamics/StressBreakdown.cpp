@@ -32,7 +32,7 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
       out.perParticle[g.j] += (g.aj / (g.ai + g.aj)) * f.stresslet[s];
     }
   const SymTensor2& contactSum = e.direct.stressletSum[static_cast<int>(StressSource::Contact)];
-  const SymTensor2& repulsionSum = e.direct.stressletSum[static_cast<int>(StressSource::Repulsion)];
+  const SymTensor2& nonContactSum = e.direct.stressletSum[static_cast<int>(StressSource::NonContact)];
   if (const Lubrication* lub = model.terms().lubrication()) {
     const auto& coefficients = model.pairCoefficients();
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
@@ -52,9 +52,9 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
   out.contact = inv * contactSum;
   out.lubrication = inv * (stressletContact + gdot * stressletUnit);
   out.solvent = (2 * gdot) * unitShearRate();
-  out.repulsion = inv * repulsionSum;
+  out.nonContact = inv * nonContactSum;
   out.rateIndependent = inv * (contactSum + stressletContact);
-  if (model.terms().hasSource(StressSource::Repulsion)) out.rateIndependent += out.repulsion;
+  if (model.terms().hasSource(StressSource::NonContact)) out.rateIndependent += out.nonContact;
   out.unitRate = inv * stressletUnit + 2.0 * unitShearRate();
   out.total = out.rateIndependent + gdot * out.unitRate;
   return out;

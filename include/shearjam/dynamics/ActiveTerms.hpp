@@ -1,7 +1,8 @@
 #pragma once
 // The terms of the effects a scene switches on (architecture.md, "Effects as terms"). An effect
-// that is off is not in the list: nothing of it is constructed, evaluated or stored. The one place
-// where effects are registered is the constructor (ActiveTerms.cpp).
+// that is off is not in the list: nothing of it is constructed, evaluated or stored. The constructor
+// (ActiveTerms.cpp) builds the list; optional direct effects are registered in
+// physics/OptionalEffects.cpp.
 #include <memory>
 #include <string_view>
 #include <type_traits>
@@ -25,7 +26,7 @@ class ActiveTerms {
   // The tangential spring, the one term with pair state (spring slots in the ODE state), or null.
   const TangentialSpringTerm* springs() const { return springs_; }
 
-  // The names of every listed term ("lubrication", "contact", "friction", "repulsion").
+  // The names of every listed term ("lubrication", "contact", "friction", then the optional ones).
   std::vector<std::string_view> names() const;
   // The reduced gap the pair list must cover: the longest range of any term.
   Real reducedRange(Real smallestRadius) const;

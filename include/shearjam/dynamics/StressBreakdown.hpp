@@ -14,10 +14,10 @@ class StressControlledModel;
 struct StressBreakdown {
   // Every tensor in sigma0: the particle parts carry stressletToStress(A) = 6 pi / A (StressScale.hpp).
   SymTensor2 contact;      // (6 pi / A) sum of W over contacts
-  SymTensor2 repulsion;    // (6 pi / A) sum of W over repelling pairs (zero with the effect off)
+  SymTensor2 nonContact;   // (6 pi / A) sum of W of the optional direct forces (repulsion, ...; zero without)
   SymTensor2 lubrication;  // (6 pi / A) sum of stresslets (velocities and strain)
   SymTensor2 solvent;      // 2 gdot E_hat
-  SymTensor2 rateIndependent;  // sigma_I: contacts, repulsion and the stresslets of V_c
+  SymTensor2 rateIndependent;  // sigma_I: contacts, the other direct forces and the stresslets of V_c
   SymTensor2 unitRate;         // sigma_P: stresslets of V_h, R_SE:E_hat and the solvent at gdot = 1
   SymTensor2 total;
   // sigma^(i) = (6 pi / A) S_i, contacts split by radius: they add up to total - solvent, and

@@ -29,8 +29,10 @@ class PairTerm {
   virtual Real reducedRange(Real smallestRadius) const = 0;
 };
 
-// Which part of the stress breakdown a direct term's stresslet belongs to (StressBreakdown).
-enum class StressSource { Contact, Repulsion };
+// Which part of the stress breakdown a direct term's stresslet belongs to (StressBreakdown): the
+// contacts (normal force and tangential spring), or the other direct forces together (the optional
+// effects of physics/OptionalEffect.hpp, such as the repulsion), so that a new one needs no new source.
+enum class StressSource { Contact, NonContact };
 constexpr int kStressSources = 2;
 
 // What a direct term sees of one listed pair: its geometry and, when the pair owns a spring slot,

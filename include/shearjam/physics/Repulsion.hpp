@@ -3,9 +3,11 @@
 // (of the kind Mari et al., J. Rheol. 58, 1693 (2014) use), model.md §4: normal and repulsive, of
 // magnitude F = F_R exp(-h / lambda) for a surface gap h >= 0 and F_R once the surfaces touch (an
 // overlap is the contact's to resist; growing the exponential into it would stiffen contacts).
-// On i it acts as -F n, on j as +F n; no torque, no state. Optional: `[effects] repulsion`.
+// On i it acts as -F n, on j as +F n; no torque, no state. Optional: `[effects] repulsion`, listed
+// in physics/OptionalEffects.cpp (repulsionEffect(), below, is all the rest of the code sees of it).
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +15,7 @@
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/core/ParameterDecl.hpp"
 #include "shearjam/core/SymTensor2.hpp"
+#include "shearjam/physics/OptionalEffect.hpp"
 #include "shearjam/physics/PairGeometry.hpp"
 #include "shearjam/physics/PairTerm.hpp"
 
@@ -67,7 +70,7 @@ class Repulsion {
 };
 
 // The repulsion as a direct term (`[effects] repulsion`): acts over its own range, in and out of
-// contact; its stresslet is reported apart from the contacts'.
+// contact; its stresslet is reported apart from the contacts' (StressBreakdown::nonContact).
 class RepulsionTerm final : public DirectPairTerm {
  public:
   explicit RepulsionTerm(RepulsionParameters p) : law_(p) {}
@@ -75,7 +78,7 @@ class RepulsionTerm final : public DirectPairTerm {
 
   std::string_view name() const override { return "repulsion"; }
   Real reducedRange(Real smallestRadius) const override { return law_.range() / smallestRadius; }
-  StressSource stressSource() const override { return StressSource::Repulsion; }
+  StressSource stressSource() const override { return StressSource::NonContact; }
   bool acts(const PairGeometry& g) const override { return law_.acts(g); }
   PairVector force(const PairState& p) const override { return centralPairForce(law_.forceOnI(p.geometry)); }
   void addJacobian(const PairState& p, PairForceJacobian& J) const override {
@@ -85,5 +88,16 @@ class RepulsionTerm final : public DirectPairTerm {
  private:
   Repulsion law_;
 };
+
+// The effect as the case file switches it on: `[effects] repulsion = on` and its section.
+inline OptionalEffect repulsionEffect() {
+  return {.name = "repulsion",
+          .what = "the short-range repulsion between the surfaces",
+          .sectionHelp = "Short-range repulsion F_R exp(-h / lambda) (model.md §4).",
+          .parameters = repulsionParameters(),
+          .makeTerm = [](const EffectValues& v) -> std::unique_ptr<const DirectPairTerm> {
+            return std::make_unique<const RepulsionTerm>(RepulsionParameters{v("force"), v("length")});
+          }};
+}
 
 }  // namespace shearjam
