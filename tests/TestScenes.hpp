@@ -1,6 +1,7 @@
 #pragma once
 // Shared fixtures for the physics tests: scenes with given effects and random dense configurations.
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "shearjam/dynamics/StressControlledModel.hpp"
@@ -107,7 +108,9 @@ struct PackedModel {
   std::vector<Vec2> positions;
 };
 
-inline PackedModel packedModel(int n, Real phi, unsigned seed) {
+// A relaxed random packing with every effect at the user's defaults; `skin` overrides the pair
+// list's (for the benchmarks of what the skin costs).
+inline PackedModel packedModel(int n, Real phi, unsigned seed, std::optional<Real> skin = std::nullopt) {
   PackingSettings ps;
   ps.particles = n;
   ps.areaFraction = phi;
@@ -118,6 +121,7 @@ inline PackedModel packedModel(int n, Real phi, unsigned seed) {
   scene.ly = p.ly;
   scene.radius = p.radius;
   scene = withAllEffects(std::move(scene));
+  if (skin) scene.skin = *skin;
   PackedModel m;
   m.model = std::make_unique<StressControlledModel>(scene);
   m.positions = p.position;
