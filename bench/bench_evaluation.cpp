@@ -1,7 +1,8 @@
 // Micro-benchmarks of one model evaluation and its parts at phi = 0.8 (lubrication, contacts and
 // mu = infinity springs): pair-list rebuild, the full evaluation (forces, R assembly, Cholesky,
 // both solves, shear rate, rates), the stress breakdown, and one Newton setup (linearisation,
-// bordered matrix, KLU factorisation). Run: build/shearjam_bench (see docs/performance.md).
+// bordered matrix, KLU factorisation) whole and in its two parts. Run: build/shearjam_bench (see
+// docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <utility>
 
+#include "shearjam/dynamics/NewtonSystem.hpp"
 #include "shearjam/dynamics/StressBreakdown.hpp"
 #include "../tests/TestScenes.hpp"
 
@@ -70,6 +72,29 @@ void BM_NewtonSetup(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 
+// The Newton setup's two parts on their own: the linearisation (Jacobian data), and the assembly
+// and KLU refactorisation for a new gamma (what a setup with jcur = false costs). The counters say
+// how big the LU is, to set against BlockCholesky's work on R (bench_cholesky.cpp's Mflop).
+void BM_NewtonLinearise(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<int>(state.range(0)));
+  const Evaluation& e = f.model->evaluate(f.y.data());
+  NewtonSystem newton;
+  for (auto _ : state) newton.linearise(*f.model, e, 0);
+}
+
+void BM_NewtonFactorize(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<int>(state.range(0)));
+  NewtonSystem newton;
+  newton.linearise(*f.model, f.model->evaluate(f.y.data()), 0);
+  newton.factorize(0.01);  // the first, pivoting factorisation: outside the timing
+  for (auto _ : state) newton.factorize(0.01);
+  const linalg::KluSolver& klu = newton.solver();
+  state.counters["unknowns"] = static_cast<double>(newton.matrix().cols);
+  state.counters["matrix_Mentries"] = static_cast<double>(newton.matrix().nonZeros()) * 1e-6;
+  state.counters["LU_Mentries"] = static_cast<double>(klu.factorNonZeros()) * 1e-6;
+  state.counters["Mflop"] = klu.factorFlops() * 1e-6;
+}
+
 BENCHMARK(BM_PairListRebuild)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
 // Second argument: the skin in hundredths of a, 0 for the default (BM_Evaluation/N/0 is the table's).
 BENCHMARK(BM_Evaluation)
@@ -81,6 +106,8 @@ BENCHMARK(BM_NewtonSetup)
     ->ArgsProduct({{250, 1000, 4000, 16000}, {0}})
     ->ArgsProduct({{1000, 4000}, {10, 20, 30}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NewtonLinearise)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NewtonFactorize)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace shearjam

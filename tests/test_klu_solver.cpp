@@ -206,3 +206,15 @@ TEST(KluSolverTest, GivenOrderingIsUsed) {
   EXPECT_EQ(factorEntriesWith(denseLast), 2 * (2 * n - 1));  // L and U are each half the arrow, diagonal included
   EXPECT_GT(factorEntriesWith(denseFirst), n * n / 2);
 }
+
+TEST(KluSolverTest, FlopsCountTheElimination) {
+  // A diagonal matrix needs no elimination; a dense 2x2 needs l21 = a21 / a11 (one division) and
+  // u22 = a22 - l21 u12 (a multiply and a subtract), whichever row KLU pivots on.
+  KluSolver diagonal;
+  diagonal.factor(toCsc({{2, 0}, {0, 3}}));
+  EXPECT_EQ(diagonal.factorFlops(), 0);
+  KluSolver dense;
+  dense.factor(toCsc({{4, 1}, {2, 3}}));
+  EXPECT_EQ(dense.factorFlops(), 3);
+  EXPECT_THROW(KluSolver().factorFlops(), std::logic_error);
+}

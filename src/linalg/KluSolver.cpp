@@ -184,4 +184,11 @@ long KluSolver::factorNonZeros() const {
   return static_cast<long>(state_->numeric->lnz) + static_cast<long>(state_->numeric->unz);
 }
 
+Real KluSolver::factorFlops() const {
+  if (!factored()) throw std::logic_error("KluSolver::factorFlops before a successful factor()");
+  State& s = state();
+  if (!klu_l_flops(s.symbolic, s.numeric, &s.common)) return 0;
+  return s.common.flops;
+}
+
 }  // namespace shearjam::linalg

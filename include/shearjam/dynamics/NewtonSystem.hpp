@@ -40,8 +40,9 @@ class NewtonSystem {
   void solve(Real* b);
 
   long factorizations() const { return klu_.factorizations(); }
-  // The assembled matrix (for tests).
+  // The assembled matrix and its factorisation (for tests and benchmarks).
   const linalg::CscMatrix& matrix() const { return matrix_; }
+  const linalg::KluSolver& solver() const { return klu_; }
 
  private:
   struct ContactBlock {

@@ -55,6 +55,8 @@ class KluSolver {
   Real pivotRatio() const;
   // Entries of L and U in the current factorisation (0 when not factored).
   long factorNonZeros() const;
+  // Floating-point operations of the current factorisation, as KLU counts them (klu_l_flops).
+  Real factorFlops() const;
 
  private:
   struct State;  // KLU's common/symbolic/numeric objects; keeps <klu.h> out of this header
