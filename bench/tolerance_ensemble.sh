@@ -5,7 +5,8 @@
 # first jamming strain, Z and sigma_xy/P of the jammed state) and the cost, per rtol, against the
 # tightest rtol listed.
 # Usage: bench/tolerance_ensemble.sh [N] [mu] ["phis"] ["rtols", tightest last] [seeds] [max_strain]
-# Extra `key=value` overrides in the environment variable SET (space separated).
+# Extra `key=value` overrides in the environment variable SET (space separated); JOBS runs that
+# many at a time (default 1); KEEP keeps the runs in that folder (finished ones are not rerun).
 set -euo pipefail
 N=${1:-250}; MU=${2:-inf}; PHIS=${3:-"0.77 0.80"}; RTOLS=${4:-"1e-3 1e-4 1e-5 1e-7"}; SEEDS=${5:-8}
 CAP=${6:-2}
@@ -13,17 +14,21 @@ BIN=${SHEARJAM:-$(dirname "$0")/../build/shearjam}
 OUT=${KEEP:-$(mktemp -d)}
 EXTRA=()
 for kv in ${SET:-}; do EXTRA+=(--set "$kv"); done
+one_run() {  # phi rtol seed
+  local dir="$OUT/$1-$2-$3"
+  [[ -f "$dir/summary.json" ]] && return 0
+  "$BIN" run --quiet --overwrite --out "$dir" --set system.particles="$N" --set system.area_fraction="$1" \
+    --set system.seed="$3" --set effects.friction="$MU" --set protocol.stage=1 \
+    --set protocol.max_strain="$CAP" --set integrator.rtol="$2" "${EXTRA[@]}"
+}
+export -f one_run
+export BIN OUT N MU CAP
+export EXTRA_ARGS="${EXTRA[*]:-}"
 for phi in $PHIS; do
   for rtol in $RTOLS; do
-    for seed in $(seq 1 "$SEEDS"); do
-      dir="$OUT/$phi-$rtol-$seed"
-      [[ -f "$dir/summary.json" ]] && continue
-      "$BIN" run --quiet --out "$dir" --set system.particles="$N" --set system.area_fraction="$phi" \
-        --set system.seed="$seed" --set effects.friction="$MU" --set protocol.stage=1 \
-        --set protocol.max_strain="$CAP" --set integrator.rtol="$rtol" "${EXTRA[@]}"
-    done
+    for seed in $(seq 1 "$SEEDS"); do echo "$phi $rtol $seed"; done
   done
-done
+done | xargs -P "${JOBS:-1}" -L1 bash -c 'EXTRA=($EXTRA_ARGS); one_run "$@"' _
 /usr/bin/python3 - "$OUT" "$PHIS" "$RTOLS" "$SEEDS" <<'PY'
 import json, math, sys
 out, phis, rtols, seeds = sys.argv[1], sys.argv[2].split(), sys.argv[3].split(), int(sys.argv[4])
