@@ -73,8 +73,8 @@ void BM_NewtonSetup(benchmark::State& state) {
 }
 
 // The Newton setup's two parts on their own: the linearisation (Jacobian data), and the assembly
-// and KLU refactorisation for a new gamma (what a setup with jcur = false costs). The counters say
-// how big the LU is, to set against BlockCholesky's work on R (bench_cholesky.cpp's Mflop).
+// and KLU refactorisation for a new gamma (what a setup that reuses the Jacobian data costs). The
+// counters say how big the LU is, to set against BlockCholesky's work on R (bench_cholesky.cpp).
 void BM_NewtonLinearise(benchmark::State& state) {
   Fixture& f = fixture(static_cast<int>(state.range(0)));
   const Evaluation& e = f.model->evaluate(f.y.data());

@@ -1,5 +1,5 @@
 // KluSolver: solves against known solutions, refactorisation on a fixed pattern (and its fallback),
-// pattern changes, singular matrices.
+// pattern changes, singular matrices, the operation count.
 #include <gtest/gtest.h>
 
 #include <stdexcept>

@@ -187,7 +187,7 @@ long KluSolver::factorNonZeros() const {
 Real KluSolver::factorFlops() const {
   if (!factored()) throw std::logic_error("KluSolver::factorFlops before a successful factor()");
   State& s = state();
-  if (!klu_l_flops(s.symbolic, s.numeric, &s.common)) return 0;
+  if (!klu_l_flops(s.symbolic, s.numeric, &s.common)) throw std::logic_error("klu_l_flops failed");
   return s.common.flops;
 }
 
