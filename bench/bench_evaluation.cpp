@@ -75,18 +75,26 @@ void BM_NewtonSetup(benchmark::State& state) {
 // The Newton setup's two parts on their own: the linearisation (Jacobian data), and the assembly
 // and KLU refactorisation for a new gamma (what a setup that reuses the Jacobian data costs). The
 // counters say how big the LU is, to set against BlockCholesky's work on R (bench_cholesky.cpp).
+// A Newton system linearised and factorised once at the fixture's state: the pattern, KLU's
+// ordering and its first, pivoting factorisation (once per pair-list rebuild in a run) stay
+// outside the timings, as in a run between rebuilds.
+NewtonSystem preparedNewton(Fixture& f) {
+  NewtonSystem newton;
+  newton.linearise(*f.model, f.model->evaluate(f.y.data()), 0);
+  newton.factorize(0.01);
+  return newton;
+}
+
 void BM_NewtonLinearise(benchmark::State& state) {
   Fixture& f = fixture(static_cast<int>(state.range(0)));
+  NewtonSystem newton = preparedNewton(f);
   const Evaluation& e = f.model->evaluate(f.y.data());
-  NewtonSystem newton;
   for (auto _ : state) newton.linearise(*f.model, e, 0);
 }
 
 void BM_NewtonFactorize(benchmark::State& state) {
   Fixture& f = fixture(static_cast<int>(state.range(0)));
-  NewtonSystem newton;
-  newton.linearise(*f.model, f.model->evaluate(f.y.data()), 0);
-  newton.factorize(0.01);  // the first, pivoting factorisation: outside the timing
+  NewtonSystem newton = preparedNewton(f);
   for (auto _ : state) newton.factorize(0.01);
   const linalg::KluSolver& klu = newton.solver();
   state.counters["unknowns"] = static_cast<double>(newton.matrix().cols);
