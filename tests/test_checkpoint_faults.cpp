@@ -93,7 +93,7 @@ TEST_F(CheckpointFaults, OtherFormatVersionIsRefused) {
   io::Json k = checkpointOf(d);
   k["version"] = 1;
   writeFile(d / "checkpoint.json", k.dump());
-  expectResumeRefused(d, {"format version 1", "version 2"});
+  expectResumeRefused(d, {"format version 1", "version 3"});
   writeFile(d / "checkpoint.json", R"({"stage": 0, "particles": []})");
   expectResumeRefused(d, {"not a shearjam checkpoint"});
 }

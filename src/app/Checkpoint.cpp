@@ -36,6 +36,10 @@ Checkpoint captureCheckpoint(const ShearProtocol& protocol, const StressControll
   k.position.priorCounters = protocol.counters();
   k.position.priorFactorizations = protocol.factorizations();
   k.position.priorPairListBuilds = protocol.pairListBuilds();
+  const StageWork work = protocol.work();
+  k.position.priorResistanceFactorizations = work.resistanceFactorizations;
+  k.position.priorContactEvents = work.contacts;
+  k.position.priorSlipSwitches = work.slipSwitches;
   const StateLayout& L = model.layout();
   k.springs = model.springRecords(k.position.state.data());
   // Only the particles and the strain: the spring block is re-laid out on restore.
@@ -78,6 +82,12 @@ io::Json checkpointJson(const Checkpoint& k) {
   c["finished_stages"] = std::move(stages);
   c["solver"] = countersJson(p.priorCounters, p.priorFactorizations);
   c["pair_list_builds"] = p.priorPairListBuilds;
+  StageWork before;
+  before.resistanceFactorizations = p.priorResistanceFactorizations;
+  before.contacts = p.priorContactEvents;
+  before.slipSwitches = p.priorSlipSwitches;
+  c["events_before"] = stageWorkJson(before);
+  c["stage_start_work"] = stageWorkJson(p.stageStartWork);
   c["wall_seconds"] = k.wallSeconds;
   c["recorder"] = {{"timeseries_rows", k.recorder.timeseriesRows},
                    {"snapshots", k.recorder.snapshots},
@@ -128,6 +138,11 @@ Checkpoint checkpointFromJson(const io::Json& c, std::string_view source) {
     p.priorCounters = countersFromJson(solver);
     p.priorFactorizations = count(solver, "factorizations", source);
     p.priorPairListBuilds = count(c, "pair_list_builds", source);
+    const StageWork before = stageWorkFromJson(c.at("events_before"));
+    p.priorResistanceFactorizations = before.resistanceFactorizations;
+    p.priorContactEvents = before.contacts;
+    p.priorSlipSwitches = before.slipSwitches;
+    p.stageStartWork = stageWorkFromJson(c.at("stage_start_work"));
     k.wallSeconds = finite(c, "wall_seconds", source);
     const io::Json& r = c.at("recorder");
     k.recorder.timeseriesRows = static_cast<std::size_t>(count(r, "timeseries_rows", source));

@@ -19,7 +19,7 @@ ProgressReporter::~ProgressReporter() {
   if (lineOpen_) std::fputc('\n', stderr);
 }
 
-void ProgressReporter::onStep(int stage, Real, Real stageStrain, Real shearRate, long steps) {
+void ProgressReporter::onStep(int stage, Real, Real stageStrain, Real shearRate, long steps, const StageWork& work) {
   const auto now = Clock::now();
   const double sinceLast = std::chrono::duration<double>(now - lastPrint_).count();
   if (sinceLast < (terminal_ ? 0.25 : 5.0)) return;
@@ -31,9 +31,11 @@ void ProgressReporter::onStep(int stage, Real, Real stageStrain, Real shearRate,
   const double done = std::abs(stageStrain) / maxStageStrain_;
   char eta[32] = "?";
   if (done > 1e-6) std::snprintf(eta, sizeof eta, "%.0fs", stageWall * (1 - done) / done);
-  std::fprintf(stderr, "%sstage %d/%d  strain %+.5f  shear rate %9.3e  steps %7ld  wall %6.0fs  to strain limit <= %s%s",
-               terminal_ ? "\r" : "", stage + 1, stages_, stageStrain, shearRate, steps, wall, eta,
-               terminal_ ? "   " : "\n");
+  std::fprintf(stderr,
+               "%sstage %d/%d  strain %+.5f  shear rate %9.3e  steps %7ld  events %7ld (%.2f steps/event)  wall %6.0fs  "
+               "to strain limit <= %s%s",
+               terminal_ ? "\r" : "", stage + 1, stages_, stageStrain, shearRate, steps, work.events(),
+               work.stepsPerEvent(), wall, eta, terminal_ ? "   " : "\n");
   lineOpen_ = terminal_;
   std::fflush(stderr);
 }
@@ -42,8 +44,10 @@ void ProgressReporter::onStageEnd(const Sample&, const StageResult& r) {
   if (lineOpen_) std::fputc('\n', stderr);
   lineOpen_ = false;
   const char* how = r.jammed() ? "jammed" : (r.end == StageEnd::StrainLimit ? "reached the strain limit" : "reached the time limit");
-  std::fprintf(stderr, "stage with stress %+g %s: strain %+.6f, Z %.3f (min %.3f), sigma_xy/P %.3f, %ld steps\n",
-               r.stress, how, r.strain, r.Z, r.Zmin, r.sigmaXYoverP, r.steps);
+  std::fprintf(stderr,
+               "stage with stress %+g %s: strain %+.6f, Z %.3f (min %.3f), sigma_xy/P %.3f, %ld steps, %ld contact events "
+               "(%.2f steps/event)\n",
+               r.stress, how, r.strain, r.Z, r.Zmin, r.sigmaXYoverP, r.steps, r.work.events(), r.work.stepsPerEvent());
   stageStart_ = Clock::now();
 }
 

@@ -38,6 +38,7 @@ io::Json stageResultJson(const StageResult& r) {
   s["max_overlap"] = r.maxOverlap;
   s["steps"] = r.steps;
   s["unconfirmed_jams"] = r.unconfirmedJams;
+  s["work"] = stageWorkJson(r.work);
   return s;
 }
 
@@ -55,6 +56,7 @@ StageResult stageResultFromJson(const io::Json& s) {
   r.maxOverlap = s.at("max_overlap").get<double>();
   r.steps = s.at("steps").get<long>();
   r.unconfirmedJams = s.at("unconfirmed_jams").get<long>();
+  r.work = stageWorkFromJson(s.at("work"));
   return r;
 }
 
@@ -76,6 +78,7 @@ constexpr CounterField kCounterFields[] = {
     {"root_evals", &integrate::SolverCounters::root_evals},
     {"restarts", &integrate::SolverCounters::restarts},
     {"jacobian_evals", &integrate::SolverCounters::jacobian_evals},
+    {"located_events", &integrate::SolverCounters::located_events},
 };
 
 }  // namespace
@@ -93,6 +96,30 @@ io::Json countersJson(const integrate::SolverCounters& c, long factorizations) {
     if (f.member == &integrate::SolverCounters::linear_setups) s["factorizations"] = factorizations;
   }
   return s;
+}
+
+// A stage's work: the solver's counters (as in "solver"), the factorisations of R, the events and
+// steps per event.
+io::Json stageWorkJson(const StageWork& w) {
+  io::Json s = countersJson(w.solver, w.resistanceFactorizations);
+  s["contact_onsets"] = w.contacts.onsets;
+  s["contact_openings"] = w.contacts.openings;
+  s["ramp_crossings"] = w.contacts.rampCrossings;
+  s["slip_switches"] = w.slipSwitches;
+  s["events"] = w.events();
+  s["steps_per_event"] = w.stepsPerEvent();
+  return s;
+}
+
+StageWork stageWorkFromJson(const io::Json& s) {
+  StageWork w;
+  w.solver = countersFromJson(s);
+  w.resistanceFactorizations = s.at("factorizations").get<long>();
+  w.contacts.onsets = s.at("contact_onsets").get<long>();
+  w.contacts.openings = s.at("contact_openings").get<long>();
+  w.contacts.rampCrossings = s.at("ramp_crossings").get<long>();
+  w.slipSwitches = s.at("slip_switches").get<long>();
+  return w;
 }
 
 }  // namespace shearjam::app

@@ -196,7 +196,7 @@ class RaiseAfterSteps final : public ProtocolObserver {
     signal_ = name == "INT" ? SIGINT : name == "TERM" ? SIGTERM : name == "KILL" ? SIGKILL : 0;
     if (signal_ == 0 || steps_ <= 0) throw InputError("--raise-after-steps: expected N:INT|TERM|KILL, got '" + spec + "'");
   }
-  void onStep(int, Real, Real, Real, long) override {
+  void onStep(int, Real, Real, Real, long, const StageWork&) override {
     if (protocol_.position().steps == steps_) std::raise(signal_);
   }
 

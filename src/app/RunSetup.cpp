@@ -48,6 +48,8 @@ RunSetup setupFromCase(const io::Case& c) {
   s.integrator.deltaGammaMaxSetup = c.real("integrator", "delta_gamma_setup");
   s.integrator.setupFrequency = c.integer("integrator", "setup_frequency");
   s.integrator.stepRatioAfterNewtonFailure = c.real("integrator", "step_ratio_after_newton_failure");
+  s.integrator.modeEvents = integrate::modeEventsNamed(c.string("integrator", "contact_events"), s.integrator.rtol);
+  s.integrator.eventStepRatio = c.real("integrator", "event_step_ratio");
   s.tolerances.position = c.real("integrator", "scale_position");
   s.tolerances.spring = c.real("integrator", "scale_spring");
   s.tolerances.imageShift = c.real("integrator", "scale_image_shift");

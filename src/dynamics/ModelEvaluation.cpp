@@ -39,6 +39,16 @@ void StressControlledModel::readState(const Real* y, Evaluation& e) const {
   e.pairs.resize(pairs.size());
   for (std::size_t k = 0; k < pairs.size(); ++k)
     e.pairs[k] = makePairGeometry(box_, e.position, scene_.radius, pairs[k], e.strain);
+  if (lockPhases_)
+    for (std::size_t k = 0; k < pairs.size(); ++k) e.pairs[k].lockedPhase = phases_.held()[k];
+}
+
+void StressControlledModel::pairGeometryAt(const std::vector<Vec2>& positions, Real strain,
+                                           std::vector<PairGeometry>& out) const {
+  const auto& pairs = pairList_->pairs();
+  out.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    out[k] = makePairGeometry(box_, positions, scene_.radius, pairs[k], strain);
 }
 
 // Unit-rate strain forcing R_FE:E_hat into e.strainForcing; returns the strain part of the

@@ -23,6 +23,7 @@ StressControlledModel::StressControlledModel(Scene scene)
   if (scene_.radius.empty()) throw InputError("the scene has no particles");
   const Real smallestRadius = *std::min_element(scene_.radius.begin(), scene_.radius.end());
   pairList_ = std::make_unique<NeighbourList>(box_, scene_.radius, terms_.reducedRange(smallestRadius), scene_.skin);
+  phases_ = ContactPhases(terms_.springs() ? terms_.springs()->law().rampWidth() : 0);
 }
 
 StressControlledModel::~StressControlledModel() = default;
@@ -44,6 +45,10 @@ void StressControlledModel::rebuildPairList(const std::vector<Vec2>& positions, 
   const auto& pairs = pairList_->pairs();
   state_.assignSlots(pairs);
   resistance_.setPattern(pairs);
+  // The new list's phases are those of its gaps here (an accepted state, where the held phases
+  // agree with the gaps of the old list).
+  pairGeometryAt(positions, strain, scratchPairs_);
+  phases_.reset(scratchPairs_);
   coefficients_.clear();
   if (terms_.lubrication()) {
     coefficients_.reserve(pairs.size());
@@ -102,6 +107,7 @@ void StressControlledModel::newtonSolve(Real* b) { newton_->solve(b); }
 void StressControlledModel::errorWeights(const Real*, Real rtol, Real* w) const {
   fillErrorWeights(state_.layout(), scales_, scene_.radius, state_.slots(), box_.ly(), rtol, w);
   springTolerance_ = rtol * scales_.spring;
+
 }
 
 Real StressControlledModel::displacementRate(const Real* y, const Real* ydot) const {
@@ -148,12 +154,38 @@ integrate::StepRequest StressControlledModel::afterStep(Real, const Real* y) {
   // Bound the step so that no pair separation changes by more than a quarter of the skin in one step.
   const Real speed = 2 * e.maxNonaffineVelocity + pairList_->maxListDistance() * std::abs(e.shearRate);
   if (speed > 0) request.maxStep = 0.25 * pairList_->skin() / speed;
+  // Contact events since the last accepted state; with located events the right-hand side changes
+  // with the phases, so CVODE restarts here (where the integrator has cut the step back to them).
+  if (phases_.advance(e.pairs) && lockPhases_) {
+    request.modesChanged = true;
+    invalidate();
+  }
   if (pairList_->skinUsed(e.position, e.strain) > 0.5) {
     // Slots freed by the rebuild forget their mode (StateStore::assignSlots).
     const std::vector<Vec2> positions = e.position;
     rebuildPairList(positions, y[state_.layout().strain()]);
   }
   return request;
+}
+
+void StressControlledModel::lockModes(bool on) {
+  const TangentialSpringTerm* springs = terms_.springs();
+  lockPhases_ = on && springs && !springs->finiteFriction();
+  invalidate();
+}
+
+Real StressControlledModel::modeExcursion(const Real* y, Real rtol) {
+  if (!lockPhases_) return 0;
+  const Real ramp = terms_.springs()->law().rampWidth();
+  const Real tolerance = rtol * (ramp > 0 ? ramp : scales_.position);
+  const StateLayout& L = state_.layout();
+  scratchPositions_.resize(L.particles);
+  for (Index i = 0; i < L.particles; ++i) scratchPositions_[i] = {y[L.x(i)], y[L.y(i)]};
+  pairGeometryAt(scratchPositions_, y[L.strain()], scratchPairs_);
+  Real worst = -1e300;
+  for (std::size_t k = 0; k < scratchPairs_.size(); ++k)
+    worst = std::max(worst, phases_.excursion(phases_.held()[k], scratchPairs_[k].gap));
+  return worst / tolerance;
 }
 
 long StressControlledModel::factorizations() const {

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -61,6 +62,7 @@ struct CvodeIntegrator::Impl {
   Real requestedMaxStep = 0;  // from the last StepRequest
   Real appliedMaxStep = -1;   // what CVODE was told (-1: nothing yet)
   long restarts = 0;
+  long locatedEvents = 0;
   // The bound shrank since the last step: the step CVODE has already planned may exceed it.
   bool boundTightened = false;
   long stalledSteps = 0;  // consecutive steps that left t unchanged (h below roundoff)
@@ -208,6 +210,51 @@ struct CvodeIntegrator::Impl {
     throw NumericalError(text.str());
   }
 
+  // The excursion of the state at t (on the last step's interpolant) past the system's held modes.
+  Real excursionAt(Real at) {
+    check(CVodeGetDky(cvode.get(), at, 0, scratch.get()), "CVodeGetDky");
+    return ode.modeExcursion(N_VGetArrayPointer(scratch.get()), settings.rtol);
+  }
+
+  // When the state returned at tReturned lies outside the held modes by more than the system's
+  // tolerance, moves y and tReturned back to the first crossing after t (the last return, inside
+  // the modes): regula falsi on the interpolant's excursion, aimed at half the tolerance, with a
+  // bisection whenever one end stays put. Returns whether it moved. Positions only: no evaluation
+  // of the right-hand side.
+  bool cutBackToModeEvent(Real& tReturned) {
+    Real hiValue = ode.modeExcursion(N_VGetArrayPointer(y.get()), settings.rtol);
+    if (!(hiValue > 1)) return false;
+    Real lo = t, hi = tReturned;
+    Real loValue = excursionAt(lo);
+    if (loValue > 0) return false;  // already outside at the last return: nothing to locate
+    int keptLo = 0, keptHi = 0;
+    for (int iteration = 0; iteration < 200 && hiValue > 1; ++iteration) {
+      const Real width = hi - lo;
+      if (width <= 4 * std::numeric_limits<Real>::epsilon() * std::max(std::abs(hi), Real(1))) break;
+      Real at = hi - (hiValue - 0.5) * width / (hiValue - loValue);
+      if (keptLo >= 2 || keptHi >= 2 || !(at > lo && at < hi)) at = lo + 0.5 * width;
+      const Real value = excursionAt(at);
+      if (value > 0) {
+        hi = at;
+        hiValue = value;
+        ++keptLo;
+        keptHi = 0;
+      } else {
+        lo = at;
+        loValue = value;
+        ++keptHi;
+        keptLo = 0;
+      }
+    }
+    check(CVodeGetDky(cvode.get(), hi, 0, y.get()), "CVodeGetDky");
+    tReturned = hi;
+    ++locatedEvents;
+    return true;
+  }
+
+  // CVodeReInit at (t, y) with this first step; counts a restart.
+  void reinit(Real t, const Real* y, Real initialStep);
+
   StepResult reportStep(int flag, Real tReturned, bool stopTimeWasClipped, Real tStop) {
     StepResult result;
     result.t = tReturned;
@@ -249,6 +296,7 @@ void CvodeIntegrator::initialize(Real t0, const Real* y0) {
   m.t = t0;
   m.lastReturned.assign(y0, y0 + n);
   m.callbacks.clearFailures();
+  m.ode.lockModes(m.settings.modeEvents == ModeEvents::Located);
   m.createMemory(t0);
 }
 
@@ -307,18 +355,36 @@ CvodeIntegrator::StepResult CvodeIntegrator::step(Real tStop) {
     m.applyMaxStep();
   }
 
-  StepResult result = m.reportStep(flag, tReturned, clipped, tStop);
+  // A step that carried the state past the edge of a held mode goes back to the crossing (its roots,
+  // if any, lie beyond it and are found again after the restart).
+  const bool located = m.ode.locksModes() && m.cutBackToModeEvent(tReturned);
+  StepResult result = m.reportStep(located ? CV_SUCCESS : flag, tReturned, clipped, tStop);
+  if (located) result.status = StepStatus::Step;
   const StepRequest request = m.ode.afterStep(result.t, state());
   m.requestedMaxStep = request.maxStep;
   m.applyMaxStep();
-  if (request.restart) restart(result.t, state());
+  // A cut-back state is behind CVODE's own history: it restarts there even if the system saw no
+  // mode change. At a mode event the first step is a multiple of the step that reached it rather
+  // than CVODE's cautious estimate (measured, docs/performance.md "Contact events").
+  if (located || request.modesChanged) {
+    Real hLast = 0;
+    CVodeGetLastStep(mem, &hLast);
+    const Real h0 = m.settings.eventStepRatio * hLast;
+    m.reinit(result.t, state(), h0 > 0 ? h0 : m.settings.initialStep);
+  } else if (request.restart) {
+    restart(result.t, state());
+  }
   m.lastReturned.assign(state(), state() + m.n);
   return result;
 }
 
-void CvodeIntegrator::restart(Real t, const Real* y) {
-  Impl& m = *impl_;
+void CvodeIntegrator::restart(Real t, const Real* y) { impl_->reinit(t, y, impl_->settings.initialStep); }
+
+void CvodeIntegrator::Impl::reinit(Real t, const Real* y, Real initialStep) {
+  Impl& m = *this;
   m.requireMemory("restart");
+  // CVODE reads the first step at its next step after CVodeReInit.
+  m.check(CVodeSetInitStep(m.cvode.get(), initialStep), "CVodeSetInitStep");
   Real* data = N_VGetArrayPointer(m.y.get());
   if (y != data) std::memcpy(data, y, static_cast<std::size_t>(m.n) * sizeof(Real));
   const SolverCounters live = m.liveCounters();
@@ -369,6 +435,7 @@ SolverCounters CvodeIntegrator::counters() const {
   total.jacobian_evals = m.callbacks.jacobianEvals;
   total.linear_solves = m.callbacks.linearSolves;
   total.restarts = m.restarts;
+  total.located_events = m.locatedEvents;
   return total;
 }
 

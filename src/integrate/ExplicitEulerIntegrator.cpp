@@ -40,6 +40,8 @@ ExplicitEulerIntegrator::ExplicitEulerIntegrator(OdeSystem& ode, IntegratorSetti
 void ExplicitEulerIntegrator::initialize(Real t0, const Real* y0) {
   const Index n = ode_.size();
   if (n <= 0) throw std::invalid_argument("ExplicitEulerIntegrator: the system has no unknowns");
+  // Forward Euler locates nothing: the system follows the state's own modes.
+  ode_.lockModes(false);
   y_.assign(y0, y0 + n);
   ydot_.assign(static_cast<std::size_t>(n), 0);
   directions_ = ode_.rootDirections();

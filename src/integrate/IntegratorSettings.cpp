@@ -29,7 +29,15 @@ std::vector<ParameterDecl> integratorParameters() {
                         "bdf: the step is multiplied by this after a Newton convergence failure (CVODE's eta_cf, "
                         "default 0.25); 0.5 took 30 % fewer steps in flowing mu = inf runs (docs/performance.md)"),
           integerParameter("integrator", "setup_frequency", "20", 1, 100000,
-                           "steps between Newton-matrix refactorisations at most")};
+                           "steps between Newton-matrix refactorisations at most"),
+          choiceParameter("integrator", "contact_events", "auto", {"auto", "located", "inside"},
+                          "bdf, mu = inf: located: every contact onset, opening and end of the engagement ramp is "
+                          "located on the step's interpolant and the integrator restarts there, the laws held "
+                          "smooth in between; inside: the kinks are crossed inside steps under error control; "
+                          "auto: located for rtol < 2e-5, inside otherwise (measured, docs/performance.md)"),
+          realParameter("integrator", "event_step_ratio", "", "1", 0, 10,
+                        "bdf: the first step after a located contact event, as a multiple of the last step "
+                        "(0: CVODE's own estimate)")};
 }
 
 }  // namespace shearjam::integrate

@@ -14,7 +14,14 @@ TangentialSpring::TangentialSpring(TangentialSpringParameters p, Real boxHeight)
 }
 
 Real TangentialSpring::engagement(const PairGeometry& g) const {
-  if (p_.engagementOverlap <= 0 || finiteFriction()) return 1;
+  if (rampWidth() <= 0) return 1;
+  if (g.lockedPhase) {
+    switch (*g.lockedPhase) {
+      case ContactPhase::Open: return 0;
+      case ContactPhase::Engaging: return -g.gap / p_.engagementOverlap;
+      case ContactPhase::Engaged: return 1;
+    }
+  }
   return std::clamp(-g.gap / p_.engagementOverlap, Real(0), Real(1));
 }
 
@@ -29,7 +36,8 @@ Eigen::Matrix2d TangentialSpring::forceJacobian(const PairGeometry& g, Real s) c
   const Eigen::Vector2d n(g.n.x, g.n.y), t(g.t.x, g.t.y);
   const Real e = engagement(g);
   Eigen::Matrix2d J = -(p_.stiffness * s * e / g.distance) * n * t.transpose();
-  if (e > 0 && e < 1) J -= (p_.stiffness * s / p_.engagementOverlap) * t * n.transpose();
+  const bool onRamp = g.lockedPhase ? *g.lockedPhase == ContactPhase::Engaging && rampWidth() > 0 : e > 0 && e < 1;
+  if (onRamp) J -= (p_.stiffness * s / p_.engagementOverlap) * t * n.transpose();
   return J;
 }
 

@@ -30,6 +30,15 @@ long ShearProtocol::pairListBuilds() const {
   return position_.priorPairListBuilds + model_.pairListBuilds() - buildsAtStart_;
 }
 
+StageWork ShearProtocol::work() const {
+  StageWork w;
+  w.solver = counters();
+  w.resistanceFactorizations = position_.priorResistanceFactorizations + model_.resistance().factorizations();
+  w.contacts = position_.priorContactEvents + model_.contactEvents();
+  w.slipSwitches = position_.priorSlipSwitches + model_.slipSwitches();
+  return w;
+}
+
 void ShearProtocol::setPauses(long everySteps, std::function<bool()> stopRequested) {
   pauseEvery_ = everySteps;
   stopRequested_ = std::move(stopRequested);
@@ -77,6 +86,7 @@ ProtocolResult ShearProtocol::resume(const ProtocolPosition& from, std::vector<S
     position_.stageSteps = 0;
     position_.lastSampleStrain = 0;
     position_.stepsSinceSample = 0;
+    position_.stageStartWork = work();
   }
   ProtocolResult result;
   result.status = status_;
@@ -101,6 +111,7 @@ void ShearProtocol::fillStageResult(StageResult& r, const Sample& s) const {
   r.rattlers = s.count.rattlers;
   r.maxOverlap = s.maxOverlap;
   r.unconfirmedJams = position_.jam.unconfirmed;
+  r.work = workSince(work(), position_.stageStartWork);
 }
 
 StageResult ShearProtocol::startStage(integrate::Stepper& integrator, bool fresh) {
@@ -142,7 +153,10 @@ integrate::StepResult ShearProtocol::takeStep(integrate::Stepper& integrator, Re
   position_.state.assign(integrator.state(), integrator.state() + model_.size());
   const Evaluation& e = model_.evaluate(position_.state.data());
   const Real stageStrain = e.strain - position_.stageStartStrain;
-  for (auto* o : observers_) o->onStep(position_.stage, step.t, stageStrain, e.shearRate, r.steps);
+  if (!observers_.empty()) {
+    const StageWork stageWork = workSince(work(), position_.stageStartWork);
+    for (auto* o : observers_) o->onStep(position_.stage, step.t, stageStrain, e.shearRate, r.steps, stageWork);
+  }
   return step;
 }
 

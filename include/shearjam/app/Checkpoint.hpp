@@ -22,7 +22,7 @@ namespace shearjam::app {
 
 class RunRecorder;
 
-constexpr int kCheckpointVersion = 2;
+constexpr int kCheckpointVersion = 3;
 
 // Where the recorder is: rows of timeseries.tsv and snapshots written, the next snapshot strain.
 struct RecorderPosition {

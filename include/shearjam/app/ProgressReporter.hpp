@@ -1,6 +1,6 @@
 #pragma once
-// Progress on stderr: stage, strain, shear rate, steps, wall time and an estimate of the time to
-// the stage's strain limit. Redrawn in place on a terminal, one line every few seconds otherwise.
+// Progress on stderr: stage, strain, shear rate, steps, the stage's contact events and steps per
+// event, wall time and an estimate of the time to the stage's strain limit. Redrawn in place on a terminal, one line every few seconds otherwise.
 #include <chrono>
 
 #include "shearjam/protocol/ShearProtocol.hpp"
@@ -12,7 +12,7 @@ class ProgressReporter final : public ProtocolObserver {
   ProgressReporter(Real maxStageStrain, int stages);
   ~ProgressReporter() override;
 
-  void onStep(int stage, Real time, Real stageStrain, Real shearRate, long steps) override;
+  void onStep(int stage, Real time, Real stageStrain, Real shearRate, long steps, const StageWork& work) override;
   void onStageEnd(const Sample& s, const StageResult& r) override;
 
  private:

@@ -12,5 +12,8 @@ StageResult stageResultFromJson(const io::Json& s);
 io::Json countersJson(const integrate::SolverCounters& c, long factorizations);
 // The counters written by countersJson (its "factorizations" is read by the caller).
 integrate::SolverCounters countersFromJson(const io::Json& s);
+// A stage's work (StageResult::work); its "factorizations" are those of R only.
+io::Json stageWorkJson(const StageWork& w);
+StageWork stageWorkFromJson(const io::Json& s);
 
 }  // namespace shearjam::app

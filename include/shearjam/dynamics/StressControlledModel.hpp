@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "shearjam/dynamics/ActiveTerms.hpp"
+#include "shearjam/dynamics/ContactPhases.hpp"
 #include "shearjam/dynamics/Evaluation.hpp"
 #include "shearjam/dynamics/ModelEvents.hpp"
 #include "shearjam/dynamics/ResistanceMatrix.hpp"
@@ -53,7 +54,16 @@ class StressControlledModel final : public integrate::OdeSystem {
   Index numRoots() const override { return events_.count(); }
   void roots(Real t, const Real* y, Real* g) override;
   std::vector<int> rootDirections() const override { return events_.directions(); }
+  // Moves the contact phases to y's (counting the events); with located events a phase change is
+  // a restart.
   integrate::StepRequest afterStep(Real t, const Real* y) override;
+  // Located contact events (ContactPhases.hpp): only with mu = infinity, where the spring's kinks
+  // are the contacts' own (finite mu locates its switches with root functions).
+  void lockModes(bool on) override;
+  bool locksModes() const override { return lockPhases_; }
+  // The largest excursion of a listed pair past the edges of its held phase, in units of the event
+  // tolerance rtol x (the ramp width d_e, or the position scale without a ramp).
+  Real modeExcursion(const Real* y, Real rtol) override;
   // "y of particle 12", "spring slot 7 (pair 3-19, sliding)", "strain".
   std::string describeComponent(Index i) const override;
 
@@ -88,6 +98,8 @@ class StressControlledModel final : public integrate::OdeSystem {
   long pairListBuilds() const { return pairList_->builds(); }
   // Stick-to-slide switches applied so far (finite mu).
   long slipSwitches() const { return events_.slipSwitches(); }
+  // Contact onsets, openings and ramp crossings between the accepted states so far.
+  const ContactEventCounts& contactEvents() const { return phases_.counts(); }
 
  private:
   void invalidate() { cache_.state.clear(); }
@@ -95,6 +107,8 @@ class StressControlledModel final : public integrate::OdeSystem {
   // ModelEvaluation.cpp: one evaluation, its steps in order.
   void computeEvaluation(const Real* y, Evaluation& e);
   void readState(const Real* y, Evaluation& e) const;
+  // The listed pairs' geometry for these centres and strain (phases not locked).
+  void pairGeometryAt(const std::vector<Vec2>& positions, Real strain, std::vector<PairGeometry>& pairs) const;
   Real addStrainForcing(Evaluation& e) const;
   void solveVelocities(Evaluation& e);
   void controlStress(Evaluation& e, Real strainStressletXY) const;
@@ -111,6 +125,11 @@ class StressControlledModel final : public integrate::OdeSystem {
   std::vector<ResistanceCoefficients> coefficients_;  // per listed pair, lubrication only
   std::unique_ptr<NewtonSystem> newton_;
   long patternVersion_ = 0;
+  // The listed pairs' phases at the last accepted state; the laws use them while lockPhases_.
+  ContactPhases phases_;
+  bool lockPhases_ = false;
+  std::vector<Vec2> scratchPositions_;
+  std::vector<PairGeometry> scratchPairs_;
 
   Real imposedStress_ = 0;
   ToleranceScales scales_;

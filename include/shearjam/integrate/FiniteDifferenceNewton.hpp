@@ -27,6 +27,9 @@ class FiniteDifferenceNewton final : public OdeSystem {
   void roots(Real t, const Real* y, Real* g) override { inner_.roots(t, y, g); }
   std::vector<int> rootDirections() const override { return inner_.rootDirections(); }
   StepRequest afterStep(Real t, const Real* y) override { return inner_.afterStep(t, y); }
+  void lockModes(bool on) override { inner_.lockModes(on); }
+  bool locksModes() const override { return inner_.locksModes(); }
+  Real modeExcursion(const Real* y, Real rtol) override { return inner_.modeExcursion(y, rtol); }
   std::string describeComponent(Index i) const override { return inner_.describeComponent(i); }
 
   // The Jacobian of the last setup that computed one (for tests).

@@ -30,6 +30,22 @@ inline NewtonMatrix newtonMatrixNamed(const std::string& name) {
   return name == "finite_difference" ? NewtonMatrix::FiniteDifference : NewtonMatrix::System;
 }
 
+// What the BDF route does with the system's mode events (OdeSystem::lockModes).
+enum class ModeEvents {
+  Inside,  // no modes held: the kinks are crossed inside steps
+  Located  // modes held between steps; each crossing located on the interpolant, and a restart there
+};
+// The tightest rtol at which "auto" still crosses the kinks inside steps. Measured
+// (docs/performance.md, "Contact events"): at rtol 1e-4 a located event and its restart cost 2-3x
+// the steps of crossing the kink under error control; at 1e-5 about the same; at 1e-8 and 1e-10
+// located events win (the sigma = 0 stage at N = 64, rtol 1e-10: 4480 steps against 33727).
+constexpr Real kLocatedEventsBelowRtol = 2e-5;
+// [integrator] contact_events for relative tolerance rtol ("auto": by the measured crossover).
+inline ModeEvents modeEventsNamed(const std::string& name, Real rtol) {
+  if (name == "auto") return rtol < kLocatedEventsBelowRtol ? ModeEvents::Located : ModeEvents::Inside;
+  return name == "located" ? ModeEvents::Located : ModeEvents::Inside;
+}
+
 // The method named by a case file's [integrator] method.
 inline Method methodNamed(const std::string& name) { return name == "explicit_euler" ? Method::ExplicitEuler : Method::Bdf; }
 
@@ -75,6 +91,10 @@ struct IntegratorSettings {
   Real stepRatioAfterNewtonFailure = integratorDefault("step_ratio_after_newton_failure");
   // Steps between Newton-matrix refactorisations at most (CVODE's default 20).
   long setupFrequency = static_cast<long>(integratorDefault("setup_frequency"));
+  ModeEvents modeEvents =
+      modeEventsNamed(declaredDefaultText(integratorParameters(), "integrator", "contact_events"), integratorDefault("rtol"));
+  // First step after a located event, as a multiple of the last step (0: CVODE estimates it).
+  Real eventStepRatio = integratorDefault("event_step_ratio");
 };
 
 }  // namespace shearjam::integrate

@@ -18,6 +18,9 @@ struct StepRequest {
   bool restart = false;
   // Upper bound for the next step size (<= 0: no bound).
   Real maxStep = 0;
+  // The system took new held modes at this state (see lockModes): the right-hand side changed, so
+  // an integrator that locates mode events restarts here.
+  bool modesChanged = false;
 };
 
 class OdeSystem {
@@ -59,6 +62,18 @@ class OdeSystem {
 
   // Called after every accepted internal step with the new state.
   virtual StepRequest afterStep(Real /*t*/, const Real* /*y*/) { return {}; }
+
+  // Located mode events. A system whose right-hand side has kinks at known surfaces of the state
+  // can hold its modes (which side of each surface it evaluates) between accepted steps, so that
+  // every step sees a smooth function. The integrator then asks after each step how far the state
+  // lies outside the held modes, in units of the system's own tolerance for locating a crossing
+  // (<= 0 inside), cuts the step back to the first crossing on its interpolant when that is above
+  // 1, and calls afterStep there, where the system takes the new modes and asks for a restart.
+  // lockModes(false): the integrator does not locate (explicit schemes); the system then follows
+  // the state's own modes in every evaluation.
+  virtual void lockModes(bool /*on*/) {}
+  virtual bool locksModes() const { return false; }
+  virtual Real modeExcursion(const Real* /*y*/, Real /*rtol*/) { return 0; }
 
   // What state component i is, for failure diagnostics ("x of particle 12").
   virtual std::string describeComponent(Index i) const { return "component " + std::to_string(i); }

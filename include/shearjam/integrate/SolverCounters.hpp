@@ -14,6 +14,7 @@ struct SolverCounters {
   long restarts = 0;              // CVodeReInit calls (restart(), or StepRequest::restart)
   long jacobian_evals = 0;        // newtonSetup calls that reported fresh Jacobian data (jcur)
   long linear_solves = 0;         // calls of OdeSystem::newtonSolve
+  long located_events = 0;        // steps cut back to a located mode event (OdeSystem::modeExcursion)
 
   SolverCounters& operator+=(const SolverCounters& o) {
     steps += o.steps;
@@ -26,9 +27,25 @@ struct SolverCounters {
     restarts += o.restarts;
     jacobian_evals += o.jacobian_evals;
     linear_solves += o.linear_solves;
+    located_events += o.located_events;
     return *this;
   }
   friend SolverCounters operator+(SolverCounters a, const SolverCounters& b) { return a += b; }
+  // The work between two readings of the same growing counters.
+  friend SolverCounters operator-(SolverCounters a, const SolverCounters& b) {
+    a.steps -= b.steps;
+    a.rhs_evals -= b.rhs_evals;
+    a.linear_setups -= b.linear_setups;
+    a.nonlinear_iterations -= b.nonlinear_iterations;
+    a.nonlinear_failures -= b.nonlinear_failures;
+    a.error_test_failures -= b.error_test_failures;
+    a.root_evals -= b.root_evals;
+    a.restarts -= b.restarts;
+    a.jacobian_evals -= b.jacobian_evals;
+    a.linear_solves -= b.linear_solves;
+    a.located_events -= b.located_events;
+    return a;
+  }
   bool operator==(const SolverCounters&) const = default;
 };
 

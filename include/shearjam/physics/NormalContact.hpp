@@ -22,7 +22,10 @@ class NormalContact {
   explicit NormalContact(NormalContactParameters p);
 
   Real stiffness() const { return p_.stiffness; }
-  static bool inContact(const PairGeometry& g) { return g.gap < 0; }
+  // Touching: the surfaces overlap, or the locked phase says so (PairGeometry::lockedPhase).
+  static bool inContact(const PairGeometry& g) {
+    return g.lockedPhase ? *g.lockedPhase != ContactPhase::Open : g.gap < 0;
+  }
   Real normalForce(const PairGeometry& g) const { return inContact(g) ? -p_.stiffness * g.gap : 0; }
   // Force on i (the force on j is its opposite; no torque).
   Vec2 forceOnI(const PairGeometry& g) const { return -normalForce(g) * g.n; }

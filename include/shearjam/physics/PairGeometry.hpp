@@ -1,12 +1,20 @@
 #pragma once
 // Geometry of one listed pair at the current configuration (model.md §1): separation from i to j by
 // the Lees–Edwards minimum image, normal n, tangent t = z x n, surface gap and reduced gap.
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "shearjam/geometry/LeesEdwardsBox.hpp"
 #include "shearjam/geometry/NeighbourList.hpp"
 
 namespace shearjam {
+
+// Which side of a contact's kinks a pair is on: apart (Open), overlapping inside the tangential
+// spring's engagement ramp (Engaging), or beyond it (Engaged). Every law of a touching pair is
+// smooth inside one phase; only the crossings between phases are kinks (numerics.md, "Located
+// contact events").
+enum class ContactPhase : std::uint8_t { Open, Engaging, Engaged };
 
 struct PairGeometry {
   int i = 0, j = 0;
@@ -17,6 +25,10 @@ struct PairGeometry {
   Real ai = 0, aj = 0;
   Real gap = 0;         // h = r - a_i - a_j (negative: overlap)
   Real reducedGap = 0;  // xi = h / abar
+  // Set while the integrator locates contact events: the phase the laws use in place of the one
+  // the gap gives, held between events so that no step sees a kink (each law continues its
+  // formula smoothly a little past the phase's edge until the event is located). Unset: the gap's.
+  std::optional<ContactPhase> lockedPhase;
 };
 
 inline PairGeometry makePairGeometry(const LeesEdwardsBox& box, const std::vector<Vec2>& x,

@@ -11,6 +11,7 @@
 #include "shearjam/protocol/JamConfirmation.hpp"
 #include "shearjam/protocol/Sample.hpp"
 #include "shearjam/protocol/StagePlan.hpp"
+#include "shearjam/protocol/StageWork.hpp"
 
 namespace shearjam {
 
@@ -32,6 +33,7 @@ struct StageResult {
   Real maxOverlap = 0;
   long steps = 0;
   long unconfirmedJams = 0;  // located jams that did not hold over the confirmation window
+  StageWork work;            // what the stage cost, with the events that set its step
   bool jammed() const { return end == StageEnd::Jammed; }
 };
 
@@ -41,7 +43,8 @@ class ProtocolObserver {
   // A time-series point (every few steps or strain increments, and at each stage end).
   virtual void onSample(const Sample&) {}
   // After every accepted step: cheap progress information.
-  virtual void onStep(int /*stage*/, Real /*time*/, Real /*stageStrain*/, Real /*shearRate*/, long /*steps*/) {}
+  virtual void onStep(int /*stage*/, Real /*time*/, Real /*stageStrain*/, Real /*shearRate*/, long /*steps*/,
+                      const StageWork& /*stageWork*/) {}
   virtual void onStageEnd(const Sample&, const StageResult&) {}
 };
 
@@ -83,6 +86,11 @@ struct ProtocolPosition {
   integrate::SolverCounters priorCounters;
   long priorFactorizations = 0;
   long priorPairListBuilds = 0;
+  long priorResistanceFactorizations = 0;
+  ContactEventCounts priorContactEvents;
+  long priorSlipSwitches = 0;
+  // The run's work (the totals of work()) when the running stage started.
+  StageWork stageStartWork;
 };
 
 class ShearProtocol {
@@ -108,6 +116,8 @@ class ShearProtocol {
   integrate::SolverCounters counters() const;
   long factorizations() const;
   long pairListBuilds() const;
+  // The whole run's work with its events, including the earlier runs of a resumed one.
+  StageWork work() const;
 
  private:
   // nullopt when the stage pauses or stops before its end (status_ says which).
