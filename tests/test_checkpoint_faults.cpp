@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 
 #include "CliHarness.hpp"
+#include "shearjam/app/Checkpoint.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/io/TsvTable.hpp"
 
@@ -93,7 +94,7 @@ TEST_F(CheckpointFaults, OtherFormatVersionIsRefused) {
   io::Json k = checkpointOf(d);
   k["version"] = 1;
   writeFile(d / "checkpoint.json", k.dump());
-  expectResumeRefused(d, {"format version 1", "version 2"});
+  expectResumeRefused(d, {"format version 1", "version " + std::to_string(app::kCheckpointVersion)});
   writeFile(d / "checkpoint.json", R"({"stage": 0, "particles": []})");
   expectResumeRefused(d, {"not a shearjam checkpoint"});
 }

@@ -263,7 +263,13 @@ TEST_F(Cli, GenerateThenRunWritesEveryOutput) {
   // The time average of gdot is the stage's strain over its duration, whatever the sampling.
   EXPECT_NEAR(s0.at("shear_rate_time_average").get<double>(), s0.at("strain").get<double>() / s0.at("duration").get<double>(),
               1e-8 * std::abs(s0.at("strain").get<double>() / s0.at("duration").get<double>()));
-  EXPECT_GE(s0.at("Z_min_sampled").get<double>(), s0.at("Z_min").get<double>());  // Z_min looks at every step
+  // The every-step minimum sees every state that the sampled minima see.
+  EXPECT_LE(s0.at("Z_min_every_step").get<double>(), s0.at("Z_min_sampled").get<double>());
+  EXPECT_LE(s0.at("Z_min_every_step").get<double>(), s0.at("Z_min").get<double>());
+  EXPECT_EQ(s0.at("Z_min_strain_interval").get<double>(), 0.01);  // the default of output.zmin_strain_interval
+  // The stage's start, one sample per 0.01 of its strain (0.05 or less: 5 at most) and its end.
+  EXPECT_GE(s0.at("Z_min_samples").get<double>(), 2);
+  EXPECT_LE(s0.at("Z_min_samples").get<double>(), 7);
   const io::Json& histogram = s0.at("orientation_histogram");
   ASSERT_EQ(histogram.size(), 36u);
   double histogramTotal = 0;
@@ -442,8 +448,11 @@ TEST_F(Cli, ShippedCaseFilesRun) {
       EXPECT_EQ(st.at("stress").get<double>(), stress[k]);
       const double strain = std::abs(st.at("strain").get<double>());
       EXPECT_LE(strain, kMaxStrain + 1e-9);
-      if (!st.at("jammed").get<bool>()) {
-        EXPECT_NEAR(strain, kMaxStrain, 1e-6) << "ended neither jammed nor at the limit";
+      // A zero-stress stage that stops is at rest, never jammed; the others jam or reach the limit.
+      EXPECT_FALSE(stress[k] == 0 && st.at("jammed").get<bool>()) << "a zero-stress stage reported jammed";
+      EXPECT_EQ(st.at("at_rest").get<bool>(), st.at("end").get<std::string>() == "at_rest");
+      if (!st.at("jammed").get<bool>() && !st.at("at_rest").get<bool>()) {
+        EXPECT_NEAR(strain, kMaxStrain, 1e-6) << "ended neither jammed, at rest nor at the limit";
       }
       for (const char* key : {"Z", "Z_min", "rattlers", "max_overlap", "duration"}) {
         expectMember(st, key, "stage");

@@ -129,6 +129,10 @@ TEST(Fuzz, CheckpointReaderAcceptsOrRefusesEveryMutant) {
   k.position.stage = 1;
   k.springs = {{{0, 1}, 1e-3, SpringMode::Stick}, {{2, 3}, -2e-3, SpringMode::Slide}};
   k.finished = {StageResult{}};
+  k.zmin.finished = {{2.5, 3}};
+  k.zmin.stage = 1;
+  k.zmin.running = {3.0, 2};
+  k.zmin.nextMultiple = 4;
   k.runHash = "fnv1a64:0123456789abcdef";
   const std::string text = app::checkpointJson(k).dump();
   fuzz({text, app::checkpointJson(k).dump(1)}, 3, [&](const std::string& mutant) {

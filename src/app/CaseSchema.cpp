@@ -14,6 +14,7 @@
 #include "shearjam/physics/OptionalEffect.hpp"
 #include "shearjam/physics/TangentialSpring.hpp"
 #include "shearjam/protocol/StagePlan.hpp"
+#include "shearjam/protocol/ZminSampler.hpp"
 
 namespace shearjam::app {
 namespace {
@@ -85,7 +86,7 @@ io::Schema build() {
       s.add(d);
     }
   for (const auto& list : {stagePlanParameters(), integrate::integratorParameters(), toleranceParameters(),
-                           recorderParameters(), checkpointParameters()})
+                           recorderParameters(), zminSamplerParameters(), checkpointParameters()})
     for (const auto& d : list) s.add(d);
   return s;
 }

@@ -30,7 +30,8 @@ long count(const io::Json& c, const char* key, std::string_view source) {
 }  // namespace
 
 Checkpoint captureCheckpoint(const ShearProtocol& protocol, const StressControlledModel& model,
-                             const RunRecorder& recorder, double wallSeconds, std::string runHash) {
+                             const RunRecorder& recorder, const ZminSampler& zmin, double wallSeconds,
+                             std::string runHash) {
   Checkpoint k;
   k.position = protocol.position();
   k.position.priorCounters = protocol.counters();
@@ -44,6 +45,7 @@ Checkpoint captureCheckpoint(const ShearProtocol& protocol, const StressControll
   k.position.state.push_back(strain);
   k.finished = protocol.finishedStages();
   k.recorder = recorder.position();
+  k.zmin = zmin.position();
   k.wallSeconds = wallSeconds;
   k.runHash = std::move(runHash);
   return k;
@@ -82,6 +84,13 @@ io::Json checkpointJson(const Checkpoint& k) {
   c["recorder"] = {{"timeseries_rows", k.recorder.timeseriesRows},
                    {"snapshots", k.recorder.snapshots},
                    {"next_snapshot_strain", k.recorder.nextSnapshotStrain}};
+  const auto stageJson = [](const ZminStage& z) { return io::Json::array({z.Zmin, z.samples}); };
+  io::Json zFinished = io::Json::array();
+  for (const ZminStage& z : k.zmin.finished) zFinished.push_back(stageJson(z));
+  c["zmin_sampler"] = {{"stage", k.zmin.stage},
+                       {"next_multiple", k.zmin.nextMultiple},
+                       {"running", stageJson(k.zmin.running)},
+                       {"finished", std::move(zFinished)}};
   return c;
 }
 
@@ -133,6 +142,17 @@ Checkpoint checkpointFromJson(const io::Json& c, std::string_view source) {
     k.recorder.timeseriesRows = static_cast<std::size_t>(count(r, "timeseries_rows", source));
     k.recorder.snapshots = static_cast<int>(count(r, "snapshots", source));
     k.recorder.nextSnapshotStrain = finite(r, "next_snapshot_strain", source);
+    const io::Json& z = c.at("zmin_sampler");
+    const auto stageFrom = [&](const io::Json& a) {
+      const ZminStage s{a.at(0).get<double>(), a.at(1).get<long>()};
+      if (!std::isfinite(s.Zmin) || s.samples < 0)
+        refuse(source, "a Z_min sample set is not [finite Z_min, samples >= 0]");
+      return s;
+    };
+    k.zmin.stage = z.at("stage").get<int>();
+    k.zmin.nextMultiple = count(z, "next_multiple", source);
+    k.zmin.running = stageFrom(z.at("running"));
+    for (const io::Json& a : z.at("finished")) k.zmin.finished.push_back(stageFrom(a));
     return k;
   });
 }
@@ -151,6 +171,9 @@ void checkCheckpointFits(const Checkpoint& k, std::string_view source, const std
   if (k.finished.size() != static_cast<std::size_t>(k.position.stage))
     refuse(source, std::to_string(k.finished.size()) + " finished stages before stage " +
                        std::to_string(k.position.stage));
+  if (k.zmin.finished.size() != k.finished.size())
+    refuse(source, std::to_string(k.zmin.finished.size()) + " finished Z_min sample sets for " +
+                       std::to_string(k.finished.size()) + " finished stages");
   if (k.position.state.size() != 3 * particles + 1)
     refuse(source, std::to_string(k.position.state.size() - 1) + " particle values, expected 3 N = " +
                        std::to_string(3 * particles) + " (x, y, angle of the " + std::to_string(particles) +

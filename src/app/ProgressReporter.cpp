@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+
+#include "shearjam/protocol/StageOutcome.hpp"
 
 namespace shearjam::app {
 
@@ -38,12 +41,23 @@ void ProgressReporter::onStep(int stage, Real, Real stageStrain, Real shearRate,
   std::fflush(stderr);
 }
 
-void ProgressReporter::onStageEnd(const Sample&, const StageResult& r) {
+void ProgressReporter::onStageEnd(const Sample& s, const StageResult& r) {
   if (lineOpen_) std::fputc('\n', stderr);
   lineOpen_ = false;
-  const char* how = r.jammed() ? "jammed" : (r.end == StageEnd::StrainLimit ? "reached the strain limit" : "reached the time limit");
-  std::fprintf(stderr, "stage with stress %+g %s: strain %+.6f, Z %.3f (min %.3f), sigma_xy/P %.3f, %ld steps\n",
-               r.stress, how, r.strain, r.Z, r.Zmin, r.sigmaXYoverP, r.steps);
+  const StageOutcome o = stageOutcome(r);
+  const char* how = o == StageOutcome::Jammed        ? "jammed"
+                    : o == StageOutcome::AtRest      ? "came to rest"
+                    : o == StageOutcome::StrainLimit ? "reached the strain limit"
+                                                     : "reached the time limit";
+  // Z_min as summary.json reports it: over samples at a fixed strain interval.
+  std::string zmin;
+  if (zmin_) {
+    char text[64];
+    std::snprintf(text, sizeof text, " (min %.3f, every %g of strain)", zmin_->stage(s.stage).Zmin, zmin_->interval());
+    zmin = text;
+  }
+  std::fprintf(stderr, "stage with stress %+g %s: strain %+.6f, Z %.3f%s, sigma_xy/P %.3f, %ld steps\n", r.stress,
+               how, r.strain, r.Z, zmin.c_str(), r.sigmaXYoverP, r.steps);
   stageStart_ = Clock::now();
 }
 

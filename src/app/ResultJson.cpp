@@ -1,23 +1,18 @@
 #include "shearjam/app/ResultJson.hpp"
 
 #include "shearjam/core/Errors.hpp"
+#include "shearjam/protocol/StageOutcome.hpp"
 
 namespace shearjam::app {
 namespace {
 
-const char* endName(StageEnd e) {
-  switch (e) {
-    case StageEnd::Jammed: return "jammed";
-    case StageEnd::StrainLimit: return "strain_limit";
-    case StageEnd::TimeLimit: return "time_limit";
-    case StageEnd::Interrupted: return "interrupted";
-  }
-  return "?";
-}
-
+// "end" names the outcome (StageOutcome.hpp); reading it back gives the protocol's StageEnd, which
+// for "at_rest" is the jamming thresholds' stop (the stress, 0, is read with it).
 StageEnd endFromName(const std::string& name) {
-  for (StageEnd e : {StageEnd::Jammed, StageEnd::StrainLimit, StageEnd::TimeLimit, StageEnd::Interrupted})
-    if (name == endName(e)) return e;
+  if (name == "jammed" || name == "at_rest") return StageEnd::Jammed;
+  if (name == "strain_limit") return StageEnd::StrainLimit;
+  if (name == "time_limit") return StageEnd::TimeLimit;
+  if (name == "interrupted") return StageEnd::Interrupted;
   throw InputError("unknown stage end '" + name + "'");
 }
 
@@ -25,14 +20,16 @@ StageEnd endFromName(const std::string& name) {
 
 io::Json stageResultJson(const StageResult& r) {
   io::Json s = io::Json::object();
+  const StageOutcome outcome = stageOutcome(r);
   s["stress"] = r.stress;
-  s["jammed"] = r.jammed();
-  s["end"] = endName(r.end);
+  s["jammed"] = outcome == StageOutcome::Jammed;
+  s["at_rest"] = outcome == StageOutcome::AtRest;
+  s["end"] = outcomeName(outcome);
   s["strain"] = r.strain;
   s["time"] = r.time;
   s["duration"] = r.duration;
   s["Z"] = r.Z;
-  s["Z_min"] = r.Zmin;
+  s["Z_min_every_step"] = r.Zmin;  // "Z_min" itself is the fixed-strain-interval one (addZminSamples)
   s["sigma_xy_over_P"] = r.sigmaXYoverP;
   s["rattlers"] = r.rattlers;
   s["max_overlap"] = r.maxOverlap;
@@ -49,13 +46,21 @@ StageResult stageResultFromJson(const io::Json& s) {
   r.time = s.at("time").get<double>();
   r.duration = s.at("duration").get<double>();
   r.Z = s.at("Z").get<double>();
-  r.Zmin = s.at("Z_min").get<double>();
+  r.Zmin = s.at("Z_min_every_step").get<double>();
   r.sigmaXYoverP = s.at("sigma_xy_over_P").get<double>();
   r.rattlers = s.at("rattlers").get<int>();
   r.maxOverlap = s.at("max_overlap").get<double>();
   r.steps = s.at("steps").get<long>();
   r.unconfirmedJams = s.at("unconfirmed_jams").get<long>();
   return r;
+}
+
+void addZminSamples(io::Json& stage, const ZminStage& z, Real interval) {
+  // A stage without samples (none can be: the first one is the stage's start) gets none of these.
+  if (z.samples == 0) return;
+  stage["Z_min"] = z.Zmin;
+  stage["Z_min_strain_interval"] = interval;
+  stage["Z_min_samples"] = z.samples;
 }
 
 namespace {

@@ -31,6 +31,7 @@
 #include "shearjam/io/ConfigurationFile.hpp"
 #include "shearjam/io/TextFile.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
+#include "shearjam/protocol/ZminSampler.hpp"
 
 namespace shearjam::app {
 namespace {
@@ -206,10 +207,17 @@ class RaiseAfterSteps final : public ProtocolObserver {
   int signal_ = 0;
 };
 
-io::Json summaryJson(const ProtocolResult& result, double wall, const fs::path& dir) {
+// The stages with Z_min over the sampler's fixed strain interval.
+io::Json withZmin(io::Json stages, const ZminSampler& zmin) {
+  for (std::size_t s = 0; s < stages.size(); ++s)
+    addZminSamples(stages[s], zmin.stage(static_cast<int>(s)), zmin.interval());
+  return stages;
+}
+
+io::Json summaryJson(const ProtocolResult& result, const ZminSampler& zmin, double wall, const fs::path& dir) {
   io::Json summary = io::Json::object();
   if (result.status == ProtocolStatus::Stopped) summary["interrupted"] = true;
-  summary["stages"] = summaryStagesJson(result.stages, dir);  // with the stage analysis
+  summary["stages"] = summaryStagesJson(result.stages, dir, &zmin);  // with Z_min and the stage analysis
   summary["solver"] = countersJson(result.counters, result.factorizations);
   summary["pair_list_builds"] = result.pairListBuilds;
   summary["wall_seconds"] = wall;
@@ -218,7 +226,7 @@ io::Json summaryJson(const ProtocolResult& result, double wall, const fs::path& 
 }
 
 int reportFailure(const fs::path& dir, const NumericalError& e, ShearProtocol& protocol,
-                  StressControlledModel& model, RunRecorder& recorder) {
+                  StressControlledModel& model, RunRecorder& recorder, const ZminSampler& zmin) {
   const ProtocolPosition& at = protocol.position();
   recorder.flush();
   io::writeConfiguration(dir / "last_good.conf", configurationOf(model, at.state));
@@ -248,7 +256,7 @@ int reportFailure(const fs::path& dir, const NumericalError& e, ShearProtocol& p
   f["last_good_configuration"] = "last_good.conf";
   // The stages finished before the failure are results; checkpoint.json (the last periodic one)
   // is left as it is, so --resume repeats the run from there.
-  f["finished_stages"] = stagesJson(protocol.finishedStages());
+  f["finished_stages"] = withZmin(stagesJson(protocol.finishedStages()), zmin);
   io::writeFileAtomically(dir / "failure.json", io::dumpJson(f, 1));
   std::fprintf(stderr, "shearjam: numerical failure in stage %d at t = %g, strain %g: %s\n"
                        "  diagnostic in %s, last good state in %s\n",
@@ -274,6 +282,9 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
     RunRecorder recorder(dir, model, setup.output.snapshotStrain, k.recorder);
     recorder.restoreTable(rows);
     protocol.addObserver(recorder);
+    ZminSampler zmin(currentZOf(model, protocol), setup.output.zminStrainInterval, k.zmin);
+    protocol.addObserver(zmin);  // before the progress reporter, which prints its Z_min
+    progress.setZminSampler(&zmin);
     std::optional<RaiseAfterSteps> raise;
     if (cl.raiseAfterSteps) protocol.addObserver(raise.emplace(protocol, *cl.raiseAfterSteps));
     if (!cl.quiet) protocol.addObserver(progress);
@@ -282,12 +293,12 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
     try {
       result = protocol.resume(start, k.finished);
     } catch (const NumericalError& e) {
-      return reportFailure(dir, e, protocol, model, recorder);
+      return reportFailure(dir, e, protocol, model, recorder, zmin);
     }
     const double wall = elapsed();
     if (result.status == ProtocolStatus::Paused) {
       recorder.flush();  // first, so that the rows the checkpoint counts are on disk
-      const std::string text = checkpointText(captureCheckpoint(protocol, model, recorder, wall, k.runHash));
+      const std::string text = checkpointText(captureCheckpoint(protocol, model, recorder, zmin, wall, k.runHash));
       io::writeFileAtomically(dir / "checkpoint.json", text);
       k = throughText(text, dir / "checkpoint.json");
       rows = recorder.table();
@@ -298,7 +309,7 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
       // checkpoint.json stays the last periodic one: resuming from a point where the uninterrupted
       // run did not restart would not reproduce it.
       recorder.flush();
-      io::writeFileAtomically(dir / "summary.json", io::dumpJson(summaryJson(result, wall, dir), 1));
+      io::writeFileAtomically(dir / "summary.json", io::dumpJson(summaryJson(result, zmin, wall, dir), 1));
       const int signal = StopSignals::received();
       const ProtocolPosition& at = protocol.position();
       std::fprintf(stderr,
@@ -308,13 +319,13 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
       return exitStatusFor(signal);
     }
     io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));
-    io::writeFileAtomically(dir / "summary.json", io::dumpJson(summaryJson(result, wall, dir), 1));
+    io::writeFileAtomically(dir / "summary.json", io::dumpJson(summaryJson(result, zmin, wall, dir), 1));
     p.run["wall_seconds"] = wall;
     p.run["solver"] = countersJson(result.counters, result.factorizations);
     io::writeFileAtomically(dir / "run.json", io::dumpJson(p.run, 1));
     // Last: a finished checkpoint means that every result above is written.
     io::writeFileAtomically(dir / "checkpoint.json",
-                            checkpointText(captureCheckpoint(protocol, model, recorder, wall, k.runHash)));
+                            checkpointText(captureCheckpoint(protocol, model, recorder, zmin, wall, k.runHash)));
     if (!cl.quiet) std::fprintf(stderr, "results in %s (summary.json, timeseries.tsv, snapshots/)\n", dir.c_str());
     return 0;
   }

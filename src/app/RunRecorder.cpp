@@ -6,6 +6,7 @@
 #include "shearjam/analysis/StressedNetwork.hpp"
 #include "shearjam/io/AtomicFile.hpp"
 #include "shearjam/io/ExtendedXyz.hpp"
+#include "shearjam/protocol/StageOutcome.hpp"
 
 namespace shearjam::app {
 
@@ -43,7 +44,10 @@ void RunRecorder::onSample(const Sample& s) {
 }
 
 void RunRecorder::onStageEnd(const Sample& s, const StageResult& r) {
-  writeSnapshot(s, std::string("stage") + std::to_string(s.stage) + (r.jammed() ? "_jammed" : "_end"));
+  // NNNN_stage<k>_jammed, _at_rest (zero stress, motion stopped) or _end (limits).
+  const StageOutcome o = stageOutcome(r);
+  const char* label = o == StageOutcome::Jammed ? "_jammed" : o == StageOutcome::AtRest ? "_at_rest" : "_end";
+  writeSnapshot(s, std::string("stage") + std::to_string(s.stage) + label);
   flush();
 }
 

@@ -64,6 +64,7 @@ RunSetup setupFromCase(const io::Case& c) {
   s.plan.sampleSteps = static_cast<int>(c.integer("output", "sample_steps"));
   s.output.snapshotStrain = c.real("output", "snapshot_strain");
   s.output.checkpointSteps = static_cast<long>(c.integer("output", "checkpoint_steps"));
+  s.output.zminStrainInterval = c.real("output", "zmin_strain_interval");
   return s;
 }
 

@@ -28,17 +28,19 @@ std::vector<std::vector<StageSampleRow>> rowsByStage(const fs::path& file, int s
   return out;
 }
 
-// The stage-end snapshot of stage s (the last one if a resumed run wrote it again).
+// The stage-end snapshot of stage s (the last one if a resumed run wrote it again): _jammed,
+// _at_rest or _end (older runs named a zero-stress stage that stopped _jammed).
 std::optional<fs::path> stageEndSnapshot(const fs::path& snapshots, int s) {
   if (!fs::is_directory(snapshots)) return std::nullopt;
-  const std::string jammed = "_stage" + std::to_string(s) + "_jammed.xyz", ended = "_stage" + std::to_string(s) + "_end.xyz";
+  const std::string stage = "_stage" + std::to_string(s);
   std::vector<fs::path> found;
   for (const auto& e : fs::directory_iterator(snapshots)) {
     const std::string name = e.path().filename().string();
     const auto endsWith = [&](const std::string& tail) {
       return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
     };
-    if (endsWith(jammed) || endsWith(ended)) found.push_back(e.path());
+    if (endsWith(stage + "_jammed.xyz") || endsWith(stage + "_at_rest.xyz") || endsWith(stage + "_end.xyz"))
+      found.push_back(e.path());
   }
   if (found.empty()) return std::nullopt;
   return *std::max_element(found.begin(), found.end());
@@ -90,11 +92,12 @@ void addStageAnalysis(io::Json& stage, const StageAnalysis& a) {
   }
 }
 
-io::Json summaryStagesJson(const std::vector<StageResult>& stages, const fs::path& dir) {
+io::Json summaryStagesJson(const std::vector<StageResult>& stages, const fs::path& dir, const ZminSampler* zmin) {
   const std::vector<StageAnalysis> analysis = analyseStages(dir, static_cast<int>(stages.size()));
   io::Json a = io::Json::array();
   for (std::size_t s = 0; s < stages.size(); ++s) {
     io::Json j = stageResultJson(stages[s]);
+    if (zmin) addZminSamples(j, zmin->stage(static_cast<int>(s)), zmin->interval());
     addStageAnalysis(j, analysis[s]);
     a.push_back(std::move(j));
   }

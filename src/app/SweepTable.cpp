@@ -10,11 +10,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The stage fields of summary.json that go into the table, in this order.
+// The stage fields of summary.json that go into the table, in this order. Columns added later go
+// at the end, so that tables of older versions keep their column positions. A table without
+// "Z_min_strain_interval" is an older version's: its "Z_min" is the every-step minimum (today's
+// "Z_min_every_step") and its "jammed" is 1 for a zero-stress stage that came to rest.
 const char* const kStageColumns[] = {"stress", "jammed", "end", "strain", "time", "duration", "Z", "Z_min",
                                      "sigma_xy_over_P", "rattlers", "max_overlap", "steps", "Z_time_average",
                                      "sigma_xy_over_P_time_average", "shear_rate_time_average", "Z_min_sampled",
-                                     "stressed_particles", "stressed_contacts"};
+                                     "stressed_particles", "stressed_contacts", "at_rest", "Z_min_every_step",
+                                     "Z_min_strain_interval", "Z_min_samples", "orientation_histogram"};
 
 // One stage member as a table cell; absent and null members are empty.
 std::string cell(const io::Json& stage, const char* key) {
@@ -23,6 +27,16 @@ std::string cell(const io::Json& stage, const char* key) {
   if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
   if (v.is_number()) return io::formatReal(v.get<double>(), 10);
   if (v.is_string()) return v.get<std::string>();
+  // An array of numbers (the orientation histogram) as its numbers separated by blanks, so that a
+  // sweep table alone gives the pooled histograms (scripts/validation_tables.py).
+  if (v.is_array()) {
+    std::string text;
+    for (const io::Json& x : v) {
+      if (!x.is_number()) return "";
+      text += (text.empty() ? "" : " ") + io::formatReal(x.get<double>(), 10);
+    }
+    return text;
+  }
   return "";
 }
 

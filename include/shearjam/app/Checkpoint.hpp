@@ -1,7 +1,7 @@
 #pragma once
 // Checkpoints: where the protocol is (stage, time, full ODE state and the running stage's
-// bookkeeping), the springs by pair, the finished stages, the work counters and the recorder's
-// position, written atomically to DIR/checkpoint.json every output.checkpoint_steps steps and at
+// bookkeeping), the springs by pair, the finished stages, the work counters, the recorder's and
+// the Z_min sampler's positions, written atomically to DIR/checkpoint.json every output.checkpoint_steps steps and at
 // the end. Each checkpoint is also a restart of the uninterrupted run (RunCommand.cpp), so that
 // `shearjam run --resume DIR` continues to bitwise the result of a run that never stopped.
 //
@@ -17,12 +17,14 @@
 #include "shearjam/core/ParameterDecl.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
+#include "shearjam/protocol/ZminSampler.hpp"
 
 namespace shearjam::app {
 
 class RunRecorder;
 
-constexpr int kCheckpointVersion = 2;
+// 3: the Z_min sampler's position ("zmin_sampler") and "Z_min_every_step" in the finished stages.
+constexpr int kCheckpointVersion = 3;
 
 // Where the recorder is: rows of timeseries.tsv and snapshots written, the next snapshot strain.
 struct RecorderPosition {
@@ -36,20 +38,22 @@ struct Checkpoint {
   std::vector<StressControlledModel::SpringRecord> springs;
   std::vector<StageResult> finished;
   RecorderPosition recorder;
+  ZminSamplerPosition zmin;
   double wallSeconds = 0;  // of the whole run so far
   std::string runHash;     // runHash() of the run's case and initial configuration
 };
 
 // The checkpoint of a run paused at a step boundary (or finished).
 Checkpoint captureCheckpoint(const ShearProtocol& protocol, const StressControlledModel& model,
-                             const RunRecorder& recorder, double wallSeconds, std::string runHash);
+                             const RunRecorder& recorder, const ZminSampler& zmin, double wallSeconds,
+                             std::string runHash);
 
 io::Json checkpointJson(const Checkpoint& k);
 // The structure and finiteness of every value; `sourceName` names the file in errors.
 Checkpoint checkpointFromJson(const io::Json& c, std::string_view sourceName);
 Checkpoint readCheckpoint(const std::filesystem::path& file);
 // That the checkpoint belongs to this run and fits it: same run hash, stage index in [0, stages],
-// one finished stage per stage before it, 3 N particle values, springs between listed particles.
+// one finished stage (and one finished Z_min sample set) per stage before it, 3 N particle values, springs between listed particles.
 void checkCheckpointFits(const Checkpoint& k, std::string_view sourceName, const std::string& runHash,
                          std::size_t stages, std::size_t particles);
 

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "shearjam/protocol/ShearProtocol.hpp"
+#include "shearjam/protocol/ZminSampler.hpp"
 
 namespace shearjam::app {
 
@@ -14,6 +15,8 @@ class ProgressReporter final : public ProtocolObserver {
 
   void onStep(int stage, Real time, Real stageStrain, Real shearRate, long steps) override;
   void onStageEnd(const Sample& s, const StageResult& r) override;
+  // The run's Z_min sampler (observing before this reporter, so that a stage's end is in it).
+  void setZminSampler(const ZminSampler* z) { zmin_ = z; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -21,6 +24,7 @@ class ProgressReporter final : public ProtocolObserver {
   int stages_;
   bool terminal_;
   bool lineOpen_ = false;
+  const ZminSampler* zmin_ = nullptr;
   Clock::time_point start_, stageStart_, lastPrint_;
 };
 

@@ -12,6 +12,7 @@
 #include "shearjam/integrate/IntegratorSettings.hpp"
 #include "shearjam/io/Case.hpp"
 #include "shearjam/protocol/StagePlan.hpp"
+#include "shearjam/protocol/ZminSampler.hpp"
 
 namespace shearjam::app {
 
@@ -34,6 +35,7 @@ struct InitialConfiguration {
 struct OutputSettings {
   Real snapshotStrain = declaredDefault(recorderParameters(), "output", "snapshot_strain");
   long checkpointSteps = static_cast<long>(declaredDefault(checkpointParameters(), "output", "checkpoint_steps"));
+  Real zminStrainInterval = declaredDefault(zminSamplerParameters(), "output", "zmin_strain_interval");
 };
 
 struct RunSetup {

@@ -15,6 +15,7 @@
 #include "shearjam/analysis/TimeAverage.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
+#include "shearjam/protocol/ZminSampler.hpp"
 
 namespace shearjam::app {
 
@@ -36,7 +37,9 @@ std::vector<StageAnalysis> analyseStages(const std::filesystem::path& runDir, in
 // Adds the analysis fields to a stage's summary object (keys listed in README.md, "Outputs").
 void addStageAnalysis(io::Json& stage, const StageAnalysis& a);
 
-// summary.json's "stages": each StageResult with the analysis of `runDir` added.
-io::Json summaryStagesJson(const std::vector<StageResult>& stages, const std::filesystem::path& runDir);
+// summary.json's "stages": each StageResult, its Z_min over the sampler's fixed strain interval
+// (when a sampler is given), then the analysis of `runDir` (last, as `shearjam analyse` adds it).
+io::Json summaryStagesJson(const std::vector<StageResult>& stages, const std::filesystem::path& runDir,
+                           const ZminSampler* zmin = nullptr);
 
 }  // namespace shearjam::app
