@@ -81,6 +81,11 @@ add_test(NAME Figures.EveryFigureFromARunAndASweep
          COMMAND ${CMAKE_SOURCE_DIR}/tests/figures_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
 set_tests_properties(Figures.EveryFigureFromARunAndASweep PROPERTIES TIMEOUT 600)
 
+# docs/validation.md's tables and figures from one command, on a small sweep and on the shipped tables.
+add_test(NAME Validation.ReportFromASweepAndTheShippedTables
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/validation_report_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
+set_tests_properties(Validation.ReportFromASweepAndTheShippedTables PROPERTIES TIMEOUT 600)
+
 # Layers that hold: no include points down the table of docs/architecture.md.
 add_test(NAME Architecture.IncludesRespectTheLayers
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/layering_test.py ${CMAKE_SOURCE_DIR})

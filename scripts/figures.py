@@ -5,7 +5,14 @@
     python3 scripts/figures.py FIG SOURCE_DIR --out PREFIX
 
 FIG is fig2 ... fig6; PREFIX.png and PREFIX.pdf are written. SOURCE_DIR is a run folder (fig2, and
-fig4 for one run) or a sweep folder with sweep.tsv (fig3 ... fig6, and fig4 pooled over seeds).
+fig4 for one run) or a sweep folder with sweep.tsv (fig3 ... fig6, and fig4 pooled over seeds); for
+fig3, fig5 and fig6 it may also be a sweep table itself (a copy of sweep.tsv, e.g. the shipped
+docs/validation/sweep_*.tsv).
+
+Stage outcomes follow summary.json: a zero-stress stage that came to rest is not jammed. Tables of
+older versions, which marked it jammed, are read the same way. Z_min is the minimum over samples at
+a fixed strain interval where the table has it (column Z_min_strain_interval); in older tables only
+the every-step minimum exists, and the figures say so in their legend.
 
   fig2  one reversal run: sigma_xy, strain, |gdot| (log) and Z against time (paper Fig. 2).
   fig3  mu = inf sweep: gamma_J^(1), gamma_J^(2) against phi; Z of jammed states, Z_min after the
@@ -67,10 +74,16 @@ def friction_value(text):
     return number(text)
 
 
+def sweep_table(source):
+    """The sweep table of a sweep folder (SOURCE/sweep.tsv) or the table file itself."""
+    return source if os.path.isfile(source) else os.path.join(source, "sweep.tsv")
+
+
 def sweep_rows(source):
-    rows = [r for r in read_tsv(os.path.join(source, "sweep.tsv")) if r["status"] == "done"]
+    table = sweep_table(source)
+    rows = [r for r in read_tsv(table) if r["status"] == "done"]
     if not rows:
-        fail(source + "/sweep.tsv: no finished runs")
+        fail(table + ": no finished runs")
     return rows
 
 
@@ -103,8 +116,42 @@ def plot_series(ax, series, label, marker="o"):
                 label=label, linestyle="-")
 
 
+def at_rest(stages, k):
+    """Stage k had zero stress and its motion stopped. Older tables have no "at_rest" column and
+    mark such a stage jammed (end "jammed" at stress 0)."""
+    if k not in stages:
+        return False
+    row = stages[k]
+    if row.get("end") == "at_rest":
+        return True
+    return row.get("end") == "jammed" and number(row["stress"]) == 0
+
+
 def jammed(stages, k):
-    return k in stages and stages[k]["jammed"] == "1"
+    """Stage k shear-jammed: the jamming thresholds held under a nonzero stress."""
+    return k in stages and stages[k]["jammed"] == "1" and not at_rest(stages, k)
+
+
+def zmin_fixed_interval(row):
+    """Z_min over samples at a fixed strain interval, or nan where the table has none (older tables,
+    whose "Z_min" is the every-step minimum)."""
+    return number(row["Z_min"]) if row.get("Z_min_strain_interval") else math.nan
+
+
+def zmin_every_step(row):
+    """The minimum of Z over every integrator step (depends on the step density)."""
+    if "Z_min_every_step" in row and row["Z_min_every_step"] != "":
+        return number(row["Z_min_every_step"])
+    return math.nan if row.get("Z_min_strain_interval") else number(row["Z_min"])
+
+
+def zmin_series(runs):
+    """(value function, legend label) for Z_min after the reversal: the fixed-interval minimum if
+    every selected run has it, else the every-step one, labelled as such."""
+    rows = [s[1] for s in runs.values() if jammed(s, 0) and 1 in s]
+    if rows and all(r.get("Z_min_strain_interval") for r in rows):
+        return (lambda s: zmin_fixed_interval(s[1])), r"$Z_{min}$ after reversal"
+    return (lambda s: zmin_every_step(s[1])), r"$Z_{min}$ after reversal (every step)"
 
 
 def fig2(source, fig, options):
@@ -136,8 +183,8 @@ def phi_panels(a, b, runs, isostatic):
     a.set_ylabel("jamming strain")
     a.legend()
     plot_series(b, per_phi(runs, lambda s: jammed(s, 0), lambda s: number(s[0]["Z"])), "Z (jammed)")
-    plot_series(b, per_phi(runs, lambda s: jammed(s, 0) and 1 in s, lambda s: number(s[1]["Z_min"])),
-                r"$Z_{min}$ after reversal", "v")
+    zmin, zmin_label = zmin_series(runs)
+    plot_series(b, per_phi(runs, lambda s: jammed(s, 0) and 1 in s, zmin), zmin_label, "v")
     plot_series(b, per_phi(runs, lambda s: not jammed(s, 0), lambda s: number(s[0]["Z_time_average"])),
                 r"$\langle Z\rangle$ (unjammed)", "s")
     b.axhline(isostatic, color="gray", ls="--", lw=0.8)
@@ -227,6 +274,8 @@ def polar(ax, counts, label):
 def fig4(source, fig, options):
     phis = options.phi
     fig.set_size_inches(10, 5)
+    if os.path.isfile(source):
+        fail(source + ": fig4 needs a run folder or a sweep folder with its runs (summary.json histograms)")
     if os.path.exists(os.path.join(source, "sweep.tsv")):
         runs = by_run(sweep_rows(source))
         pooled = {}
@@ -288,8 +337,8 @@ def main():
     parser.add_argument("--phi", type=float, nargs="+",
                         help="fig4 of a sweep: the area fractions to pool (default: up to three, evenly spread)")
     args = parser.parse_args()
-    if not os.path.isdir(args.source):
-        fail(args.source + ": not a folder (a run or sweep folder)")
+    if not os.path.isdir(args.source) and not (args.source.endswith(".tsv") and os.path.isfile(args.source)):
+        fail(args.source + ": not a run or sweep folder, nor a sweep table (.tsv)")
     fig = plt.figure(figsize=(7, 8) if args.figure == "fig2" else (9, 4), constrained_layout=True)
     FIGURES[args.figure](args.source, fig, args)  # each figure reads the options it has
     for ext in ("png", "pdf"):
