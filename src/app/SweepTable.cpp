@@ -33,7 +33,8 @@ std::string cell(const io::Json& stage, const char* key) {
     std::string text;
     for (const io::Json& x : v) {
       if (!x.is_number()) return "";
-      text += (text.empty() ? "" : " ") + io::formatReal(x.get<double>(), 10);
+      if (!text.empty()) text += ' ';
+      text += io::formatReal(x.get<double>(), 10);
     }
     return text;
   }

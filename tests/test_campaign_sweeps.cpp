@@ -1,0 +1,78 @@
+// The campaign sweeps of issue 19, shipped in cases/ to be run unchanged (locally or as a Slurm
+// array, scripts/slurm-sweep.sh): they expand to the runs they promise, each with the paper's
+// protocol (stress +1, -1, 0; gamma_max = 5; mu = inf), and the k_n study scales the mu = inf
+// engagement ramp as 1 / k_n. Expanding checks every run as a case; nothing is run.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "CliHarness.hpp"
+#include "shearjam/app/CaseSchema.hpp"
+#include "shearjam/app/SweepPlan.hpp"
+#include "shearjam/io/CaseParser.hpp"
+
+namespace shearjam {
+namespace {
+
+using testing::sourceDir;
+
+struct Expected {
+  const char* file;
+  std::size_t runs;
+  std::set<std::string> particles, areaFractions;
+  int seeds;
+};
+
+void expectPaperProtocol(const io::Case& c) {
+  EXPECT_EQ(c.reals("protocol", "stage"), (std::vector<double>{1, -1, 0}));
+  EXPECT_EQ(c.real("protocol", "max_strain"), 5);
+  EXPECT_TRUE(std::isinf(*c.offOrRealOrInfinity("effects", "friction")));
+}
+
+TEST(CampaignSweeps, PhiSjAgainstNExpandsToThePromisedRuns) {
+  const std::set<std::string> all{"0.74", "0.75", "0.76", "0.77", "0.78", "0.80"};
+  for (const Expected& e : {Expected{"phi_sj_N250.ini", 60, {"250"}, all, 10}, Expected{"phi_sj_N500.ini", 60, {"500"}, all, 10},
+                            Expected{"phi_sj_N1000_threshold.ini", 8, {"1000"}, {"0.76", "0.77"}, 4},
+                            Expected{"phi_sj_N1000.ini", 60, {"1000"}, all, 10}}) {
+    SCOPED_TRACE(e.file);
+    const std::vector<app::SweepTask> tasks = app::expandSweep(sourceDir() / "cases" / e.file);
+    ASSERT_EQ(tasks.size(), e.runs);
+    std::set<std::string> n, phi, seeds;
+    for (const app::SweepTask& t : tasks) {
+      n.insert(t.particles);
+      phi.insert(t.areaFraction);
+      seeds.insert(t.seed);
+      const io::Case c = io::parseCaseText(t.caseText, t.name, app::caseSchema());
+      expectPaperProtocol(c);
+      EXPECT_EQ(std::to_string(c.integer("system", "particles")), t.particles);
+    }
+    EXPECT_EQ(n, e.particles);
+    EXPECT_EQ(phi, e.areaFractions);
+    EXPECT_EQ(static_cast<int>(seeds.size()), e.seeds);
+  }
+}
+
+TEST(CampaignSweeps, StiffnessStudyScalesTheEngagementRamp) {
+  const double defaultProduct = 150 * 2e-4;  // the defaults: k_n = 150, engagement over 2e-4 a
+  for (const double kn : {150.0, 500.0, 1500.0}) {
+    const std::string file = "kn_study_kn" + std::to_string(static_cast<int>(kn)) + ".ini";
+    SCOPED_TRACE(file);
+    const std::vector<app::SweepTask> tasks = app::expandSweep(sourceDir() / "cases" / file);
+    ASSERT_EQ(tasks.size(), 24u);  // 3 area fractions x 8 seeds
+    std::set<std::string> phi;
+    for (const app::SweepTask& t : tasks) {
+      phi.insert(t.areaFraction);
+      const io::Case c = io::parseCaseText(t.caseText, t.name, app::caseSchema());
+      expectPaperProtocol(c);
+      EXPECT_EQ(c.integer("system", "particles"), 250);
+      EXPECT_EQ(c.real("contact", "normal_stiffness"), kn);
+      EXPECT_EQ(c.real("friction", "tangential_stiffness"), 0);  // 0: k_t = k_n / 2
+      EXPECT_NEAR(kn * c.real("friction", "engagement_overlap"), defaultProduct, 1e-12);
+    }
+    EXPECT_EQ(phi, (std::set<std::string>{"0.77", "0.80", "0.84"}));
+  }
+}
+
+}  // namespace
+}  // namespace shearjam
