@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "UserCaseRun.hpp"
+#include "shearjam/core/Errors.hpp"
 #include "shearjam/protocol/ZminSampler.hpp"
 
 namespace shearjam {
@@ -122,6 +123,21 @@ TEST(ZminSampler, RealRunsBoundedByTheEveryStepMinimumAndIndependentOfOutputSamp
     EXPECT_EQ(results[0].stages[s].strain, results[1].stages[s].strain);  // the same trajectory
     EXPECT_EQ(zmin[0][s].Zmin, zmin[1][s].Zmin);
     EXPECT_EQ(zmin[0][s].samples, zmin[1][s].samples);
+  }
+}
+
+// The interval is a case key ([output] zmin_strain_interval): out of range, the error names it.
+TEST(ZminSampler, ABadIntervalIsRefusedNamingTheKey) {
+  for (const char* bad : {"output.zmin_strain_interval=0", "output.zmin_strain_interval=-0.01",
+                          "output.zmin_strain_interval=11"}) {
+    SCOPED_TRACE(bad);
+    try {
+      io::parseCaseText(app::kDefaultCase, "case.ini", app::caseSchema(), {bad});
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("zmin_strain_interval"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("output"), std::string::npos) << e.what();
+    }
   }
 }
 

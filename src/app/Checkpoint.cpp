@@ -151,6 +151,7 @@ Checkpoint checkpointFromJson(const io::Json& c, std::string_view source) {
     };
     k.zmin.stage = z.at("stage").get<int>();
     k.zmin.nextMultiple = count(z, "next_multiple", source);
+    if (k.zmin.nextMultiple > 1'000'000'000'000'000L) refuse(source, "\"next_multiple\" is out of range");
     k.zmin.running = stageFrom(z.at("running"));
     for (const io::Json& a : z.at("finished")) k.zmin.finished.push_back(stageFrom(a));
     return k;

@@ -7,10 +7,10 @@
 namespace shearjam {
 
 std::vector<ParameterDecl> zminSamplerParameters() {
-  return {realParameter("output", "zmin_strain_interval", "", "0.01", 0, 10,
+  // At least 1e-6: with protocol.max_strain at most 1e6 the multiples stay far inside a long.
+  return {realParameter("output", "zmin_strain_interval", "", "0.01", 1e-6, 10,
                         "Z_min of a stage: the minimum of Z at its start, at every multiple of this much "
-                        "strain of the stage and at its end (independent of the step density; model.md §6)",
-                        true)};
+                        "strain of the stage and at its end (independent of the step density; model.md §6)")};
 }
 
 CurrentZ currentZOf(StressControlledModel& model, const ShearProtocol& protocol) {
