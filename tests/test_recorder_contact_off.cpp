@@ -61,7 +61,7 @@ TEST(RecorderWithContactsOff, OverlappingPairsAreRecordedWithoutForces) {
   fs::remove_all(dir);
   {
     // nextSnapshotStrain = 0: the first sample writes a snapshot with its contacts file.
-    app::RunRecorder recorder(dir, model, 1.0, app::RecorderPosition{0, 0, 0.0});
+    app::RunRecorder recorder(dir, model, 1.0, app::RecorderPosition{});
     const Sample s = makeSample(model, e, 0.0, 0, 0.0);
     EXPECT_EQ(static_cast<int>(s.contacts.size()), overlapping);
     EXPECT_EQ(s.stress.contact.xy, 0.0);

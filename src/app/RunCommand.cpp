@@ -77,12 +77,8 @@ struct PreparedRun {
   bool finished = false;
 };
 
-std::string checkpointText(const Checkpoint& k) { return io::dumpJson(checkpointJson(k)); }
-
 // What a checkpoint's text reads back as: the run goes on from exactly what --resume would see.
-Checkpoint throughText(const std::string& text, const fs::path& file) {
-  return checkpointFromJson(io::parseJson(text, file.string()), file.string());
-}
+Checkpoint throughText(const std::string& text, const fs::path& file) { return checkpointFromText(text, file.string()); }
 
 PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   PreparedRun p;
@@ -166,19 +162,22 @@ PreparedRun prepareResume(const fs::path& dir) {
   p.checkpoint = readCheckpoint(checkpointFile);
   checkCheckpointFits(p.checkpoint, checkpointFile.string(), hash, p.setup.plan.stresses.size(),
                       initial.radius.size());
+  // Everything the run goes on from is checked before any work: the springs against the
+  // contacts of the checkpoint's configuration, and the files the checkpoint vouches for.
+  {
+    StressControlledModel model(p.setup.scene);
+    checkSpringsFitContacts(p.checkpoint, checkpointFile.string(), model);
+  }
+  const std::string rows = checkVouchedFiles(p.checkpoint, checkpointFile.string(), dir);
   p.finished = p.checkpoint.position.stage == static_cast<int>(p.setup.plan.stresses.size());
   if (p.finished) return p;
   // The time series up to the checkpoint; later rows are written again. A run killed before its
   // first periodic checkpoint may have written none.
   if (p.checkpoint.recorder.timeseriesRows == 0) return p;
-  const io::TsvData old = io::readTsv(dir / "timeseries.tsv");
+  const io::TsvData old = io::parseTsv(rows, (dir / "timeseries.tsv").string());
   if (old.names != RunRecorder::timeSeriesColumns())
     throw InputError((dir / "timeseries.tsv").string() + ": not the columns this shearjam writes");
-  if (old.rows.size() < p.checkpoint.recorder.timeseriesRows)
-    throw InputError((dir / "timeseries.tsv").string() + ": " + std::to_string(old.rows.size()) +
-                     " rows, fewer than the " + std::to_string(p.checkpoint.recorder.timeseriesRows) +
-                     " of the checkpoint");
-  for (std::size_t r = 0; r < p.checkpoint.recorder.timeseriesRows; ++r) p.rows.addRow(old.rows[r]);
+  for (const auto& row : old.rows) p.rows.addRow(row);
   return p;
 }
 

@@ -5,6 +5,7 @@
 
 #include "shearjam/analysis/StressedNetwork.hpp"
 #include "shearjam/io/AtomicFile.hpp"
+#include "shearjam/io/Checksum.hpp"
 #include "shearjam/io/ExtendedXyz.hpp"
 
 namespace shearjam::app {
@@ -25,6 +26,7 @@ RunRecorder::RunRecorder(std::filesystem::path dir, const StressControlledModel&
       snapshotStrain_(snapshotStrain),
       nextSnapshotStrain_(from.nextSnapshotStrain),
       snapshots_(from.snapshots),
+      snapshotFiles_(std::move(from.snapshotFiles)),
       table_(timeSeriesColumns()) {
   std::filesystem::create_directories(dir_ / "snapshots");
 }
@@ -45,6 +47,15 @@ void RunRecorder::onSample(const Sample& s) {
 void RunRecorder::onStageEnd(const Sample& s, const StageResult& r) {
   writeSnapshot(s, std::string("stage") + std::to_string(s.stage) + (r.jammed() ? "_jammed" : "_end"));
   flush();
+}
+
+RecorderPosition RunRecorder::position() const {
+  return {table_.rowCount(), snapshots_, nextSnapshotStrain_, io::checksumOf(table_.text()), snapshotFiles_};
+}
+
+void RunRecorder::writeSnapshotFile(const std::string& name, const std::string& text) {
+  io::writeFileAtomically(dir_ / name, text);
+  snapshotFiles_.push_back({name, text.size(), io::checksumOf(text)});
 }
 
 void RunRecorder::flush() const { io::writeFileAtomically(dir_ / "timeseries.tsv", table_.text()); }
@@ -86,7 +97,7 @@ void RunRecorder::writeSnapshot(const Sample& s, const std::string& label) {
   f.columns = {radius, velocity, stress, ppressure, contacts, rattler, stressed};
   char name[64];
   std::snprintf(name, sizeof name, "%04d_%s", snapshots_++, label.c_str());
-  io::writeFileAtomically(dir_ / "snapshots" / (std::string(name) + ".xyz"), io::formatXyz(f));
+  writeSnapshotFile("snapshots/" + std::string(name) + ".xyz", io::formatXyz(f));
 
   // Contacts (force network): pair, normal, normal and tangential force, rattler flag.
   std::string text = "i\tj\tnx\tny\tnormal_force\ttangential_force\tremoved\n";
@@ -110,7 +121,7 @@ void RunRecorder::writeSnapshot(const Sample& s, const std::string& label) {
     text += line;
     ++c;
   }
-  io::writeFileAtomically(dir_ / "snapshots" / (std::string(name) + ".contacts.tsv"), text);
+  writeSnapshotFile("snapshots/" + std::string(name) + ".contacts.tsv", text);
 }
 
 std::vector<ParameterDecl> recorderParameters() {

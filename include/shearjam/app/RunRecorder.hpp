@@ -27,16 +27,20 @@ class RunRecorder final : public ProtocolObserver {
   static const std::vector<std::string>& timeSeriesColumns();
   const io::TsvTable& table() const { return table_; }
   void restoreTable(io::TsvTable t) { table_ = std::move(t); }
-  RecorderPosition position() const { return {table_.rowCount(), snapshots_, nextSnapshotStrain_}; }
+  // With the checksum of the table's text (what flush() writes) and every snapshot file so far.
+  RecorderPosition position() const;
 
  private:
   void writeSnapshot(const Sample& s, const std::string& label);
+  // Writes one file of a snapshot (atomically) and records its digest for the checkpoints.
+  void writeSnapshotFile(const std::string& name, const std::string& text);
 
   std::filesystem::path dir_;
   const StressControlledModel& model_;
   Real snapshotStrain_;
   Real nextSnapshotStrain_;
   int snapshots_ = 0;
+  std::vector<FileDigest> snapshotFiles_;
   io::TsvTable table_;
 };
 
