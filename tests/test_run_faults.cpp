@@ -1,6 +1,7 @@
 // What a run survives (README "Outputs"): SIGKILL, SIGINT and SIGTERM at several points followed
 // by --resume give byte for byte the files of a run that never stopped; a second signal stops at
-// once without breaking a file; one run per folder; resuming a finished run changes nothing.
+// once without breaking a file (a repeat within a second is the same request, test_stop_signals);
+// one run per folder; resuming a finished run changes nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,7 +76,8 @@ TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
   expectSameResults(path("whole"), path("again"));
 }
 
-TEST_F(Cli, SecondSignalStopsAtOnceAndLeavesEveryFileWhole) {
+// Two signals in a row are one request (StopSignals.hpp): a graceful stop, every file whole.
+TEST_F(Cli, RepeatedSignalIsOneStopAndLeavesEveryFileWhole) {
   ASSERT_EQ(shearjam("run " + kCase + " --out whole").status, 0);
   const pid_t pid = start("run " + kCase + " --out twice");
   // Wait for the first periodic checkpoint, then two signals in a row.
@@ -87,8 +89,7 @@ TEST_F(Cli, SecondSignalStopsAtOnceAndLeavesEveryFileWhole) {
   ::kill(pid, SIGINT);
   ::kill(pid, SIGINT);
   const int status = finish(pid);
-  EXPECT_TRUE((WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) || (WIFEXITED(status) && WEXITSTATUS(status) == 130))
-      << status;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << status;
   // Every file is complete (written atomically), and the run resumes to the uninterrupted result.
   EXPECT_NO_THROW(io::parseJson(readFile(path("twice") / "checkpoint.json")));
   EXPECT_NO_THROW(io::parseJson(readFile(path("twice") / "run.json")));

@@ -4,7 +4,8 @@
 //  - the run goes in segments of output.checkpoint_steps steps; after each one it writes a
 //    checkpoint and goes on *from that checkpoint*, through the same code as --resume, so that a
 //    run killed at any moment and resumed gives bitwise the files of one that never stopped;
-//  - SIGINT/SIGTERM stop it after the current step with a summary (exit 130/143);
+//  - SIGINT, SIGTERM, SIGHUP and SIGXCPU stop it after the current step with a summary (exit
+//    128 + the signal; StopSignals.hpp); a closed stdout or stderr does not stop it;
 //  - a numerical failure writes failure.json and the last good configuration (exit 3).
 #include <chrono>
 #include <csignal>
@@ -43,9 +44,12 @@ const char* const kRunHelp =
     "       shearjam run --resume DIR [--quiet]\n"
     "Runs CASE.ini (or the embedded default case) and writes its results into DIR (default: out).\n"
     "A folder that holds a run is refused unless --overwrite (which removes that run's files);\n"
-    "--resume continues the run in DIR from DIR/checkpoint.json. Ctrl-C (SIGINT) or SIGTERM stop\n"
-    "the run after the current step with a summary; a second one stops it at once.\n"
-    "(--raise-after-steps N:SIGNAL, for tests: raise SIGNAL (INT, TERM, KILL) after N steps.)\n";
+    "--resume continues the run in DIR from DIR/checkpoint.json. Ctrl-C (SIGINT), SIGTERM, SIGHUP or\n"
+    "SIGXCPU stop the run after the current step with a summary (a repeat within a second counts as\n"
+    "the same request); a second SIGINT or SIGTERM later stops it at once. A closed stdout or stderr\n"
+    "does not stop it.\n"
+    "(--raise-after-steps N:SIGNAL, for tests: raise SIGNAL (INT, TERM, TERMx2, HUP, XCPU, PIPE, KILL)\n"
+    "after N steps.)\n";
 
 io::Json stagesJson(const std::vector<StageResult>& stages) {
   io::Json a = io::Json::array();
@@ -192,17 +196,26 @@ class RaiseAfterSteps final : public ProtocolObserver {
     } catch (const std::exception&) {
       throw InputError("--raise-after-steps: expected N:SIGNAL, got '" + spec + "'");
     }
-    signal_ = name == "INT" ? SIGINT : name == "TERM" ? SIGTERM : name == "KILL" ? SIGKILL : 0;
-    if (signal_ == 0 || steps_ <= 0) throw InputError("--raise-after-steps: expected N:INT|TERM|KILL, got '" + spec + "'");
+    const std::pair<const char*, int> names[] = {{"INT", SIGINT},   {"TERM", SIGTERM}, {"KILL", SIGKILL},
+                                                 {"HUP", SIGHUP},   {"XCPU", SIGXCPU}, {"PIPE", SIGPIPE},
+                                                 {"TERMx2", SIGTERM}};
+    for (const auto& [n, s] : names)
+      if (name == n) signal_ = s;
+    twice_ = name == "TERMx2";
+    if (signal_ == 0 || steps_ <= 0)
+      throw InputError("--raise-after-steps: expected N:INT|TERM|TERMx2|HUP|XCPU|PIPE|KILL, got '" + spec + "'");
   }
   void onStep(int, Real, Real, Real, long) override {
-    if (protocol_.position().steps == steps_) std::raise(signal_);
+    if (protocol_.position().steps != steps_) return;
+    std::raise(signal_);
+    if (twice_) std::raise(signal_);  // a repeat at once, as GNU timeout sends one to the group too
   }
 
  private:
   const ShearProtocol& protocol_;
   long steps_ = 0;
   int signal_ = 0;
+  bool twice_ = false;
 };
 
 io::Json summaryJson(const ProtocolResult& result, double wall, const fs::path& dir) {
@@ -269,7 +282,10 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
     model.toleranceScales() = setup.tolerances;
     const ProtocolPosition start = restoreModel(model, k);
     ShearProtocol protocol(model, setup.integrator, setup.plan);
-    protocol.setPauses(setup.output.checkpointSteps, [] { return StopSignals::received() != 0; });
+    protocol.setPauses(setup.output.checkpointSteps, [] {
+      StopSignals::reassert();
+      return StopSignals::received() != 0;
+    });
     RunRecorder recorder(dir, model, setup.output.snapshotStrain, k.recorder);
     recorder.restoreTable(rows);
     protocol.addObserver(recorder);
@@ -303,7 +319,7 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
       std::fprintf(stderr,
                    "shearjam: stopped by %s in stage %d at t = %g (step %ld); summary.json marks it interrupted; "
                    "shearjam run --resume %s continues from step %ld\n",
-                   signal == SIGINT ? "SIGINT" : "SIGTERM", at.stage, at.time, at.steps, dir.c_str(), k.position.steps);
+                   stopSignalName(signal), at.stage, at.time, at.steps, dir.c_str(), k.position.steps);
       return exitStatusFor(signal);
     }
     io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));

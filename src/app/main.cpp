@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f) a write should fail with EFBIG, reported like a full disk,
   // not kill the process with SIGXFSZ.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A closed stdout or stderr (`shearjam run ... | head -n 1`, a terminal gone) must not end a
+  // simulation: the writes to it fail (EPIPE) and the run goes on silently.
+  std::signal(SIGPIPE, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
