@@ -21,6 +21,7 @@
 #include "shearjam/app/ProgressReporter.hpp"
 #include "shearjam/app/ResultJson.hpp"
 #include "shearjam/app/RunFolder.hpp"
+#include "shearjam/app/RunFolderLock.hpp"
 #include "shearjam/app/RunMetadata.hpp"
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/app/RunSetup.hpp"
@@ -79,6 +80,7 @@ struct PreparedRun {
   io::TsvTable rows{RunRecorder::timeSeriesColumns()};
   io::Json run;  // run.json as written
   bool finished = false;
+  std::unique_ptr<RunFolderLock> lock;  // held from before the folder is read or written to the end
 };
 
 // What a checkpoint's text reads back as: the run goes on from exactly what --resume would see.
@@ -101,9 +103,12 @@ PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   });
   for (const std::string& w : init.warnings) std::fprintf(stderr, "shearjam: warning: %s\n", w.c_str());
 
-  // The input is accepted: only now the folder is made (or cleared).
-  if (cl.overwrite) clearRunFiles(dir);
+  // The input is accepted: only now the folder is made (or cleared), under its lock; whether it
+  // holds a run is asked again under the lock, since another process may have started one.
   fs::create_directories(dir);
+  p.lock = std::make_unique<RunFolderLock>(dir);
+  if (!cl.overwrite) refuseFolderWithARun(dir);
+  if (cl.overwrite) clearRunFiles(dir);
   const std::string initialText = io::formatConfiguration(configurationOf(*model, y));
   io::writeFileAtomically(dir / "initial.conf", initialText);
   const std::string caseText = p.theCase->toIni();
@@ -147,6 +152,7 @@ PreparedRun prepareResume(const fs::path& dir) {
   PreparedRun p;
   const fs::path runFile = dir / "run.json";
   if (!fs::exists(runFile)) throw InputError(runFile.string() + ": not a shearjam run folder (no run.json)");
+  p.lock = std::make_unique<RunFolderLock>(dir);
   p.run = io::readJsonFile(runFile, "run record");
   const auto [caseText, recordedHash] = io::readJsonFields(runFile.string(), [&] {
     return std::pair{p.run.at("case").get<std::string>(), p.run.at("run_hash").get<std::string>()};
