@@ -108,7 +108,8 @@ PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   fs::create_directories(dir);
   p.lock = std::make_unique<RunFolderLock>(dir);
   if (!cl.overwrite) refuseFolderWithARun(dir);
-  if (cl.overwrite) clearRunFiles(dir);
+  // --overwrite: the old run's files; otherwise what a start cut short left (files but no run.json).
+  clearRunFiles(dir);
   const std::string initialText = io::formatConfiguration(configurationOf(*model, y));
   io::writeFileAtomically(dir / "initial.conf", initialText);
   const std::string caseText = p.theCase->toIni();
@@ -133,7 +134,6 @@ PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
     run["seed"] = p.theCase->integer("system", "seed");
   else
     run["configuration_file"] = fs::absolute(init.file).string();
-  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
 
   // The checkpoint of the initial state: a run killed before its first periodic checkpoint resumes too.
   Checkpoint& k = p.checkpoint;
@@ -145,14 +145,23 @@ PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   const std::string text = checkpointText(k);
   io::writeFileAtomically(dir / "checkpoint.json", text);
   k = throughText(text, dir / "checkpoint.json");
+  // Last of the first files: a folder with run.json has everything a resume needs, one without it
+  // holds no run yet (a kill or a full disk before this point) and `run` starts it afresh.
+  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
   return p;
 }
 
 PreparedRun prepareResume(const fs::path& dir) {
   PreparedRun p;
   const fs::path runFile = dir / "run.json";
-  if (!fs::exists(runFile)) throw InputError(runFile.string() + ": not a shearjam run folder (no run.json)");
+  if (!fs::exists(runFile)) {
+    if (!runFilesIn(dir).empty())
+      throw InputError(dir.string() + ": not a shearjam run folder (no run.json): the files of a run whose start was "
+                       "cut short; start it again with shearjam run (no --overwrite needed)");
+    throw InputError(runFile.string() + ": not a shearjam run folder (no run.json)");
+  }
   p.lock = std::make_unique<RunFolderLock>(dir);
+  removeStaleTemporaries(dir);  // of writes cut short by a kill; no other process writes here now
   p.run = io::readJsonFile(runFile, "run record");
   const auto [caseText, recordedHash] = io::readJsonFields(runFile.string(), [&] {
     return std::pair{p.run.at("case").get<std::string>(), p.run.at("run_hash").get<std::string>()};

@@ -40,13 +40,28 @@ std::vector<std::string> runFilesIn(const std::filesystem::path& dir) {
 }
 
 void refuseFolderWithARun(const std::filesystem::path& dir) {
+  std::error_code error;
+  if (!std::filesystem::exists(dir / "run.json", error)) return;
   const std::vector<std::string> files = runFilesIn(dir);
-  if (files.empty()) return;
   std::string list;
   for (std::size_t k = 0; k < files.size() && k < 6; ++k) list += (k ? ", " : "") + files[k];
   if (files.size() > 6) list += ", ...";
   throw InputError(dir.string() + " holds a run (" + list + "): continue it with shearjam run --resume " +
                    dir.string() + ", replace it with --overwrite, or choose another --out");
+}
+
+void removeStaleTemporaries(const std::filesystem::path& dir) {
+  std::error_code error;
+  for (const std::string& name : runFilesIn(dir))
+    if (isTemporaryOfARunFile(name)) std::filesystem::remove(dir / name, error);
+  // A snapshot's temporary: ".NNNN_label.xyz.tmp.<pid>.<n>" (or .contacts.tsv).
+  if (!std::filesystem::is_directory(dir / "snapshots", error)) return;
+  std::vector<std::filesystem::path> stale;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "snapshots", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos) stale.push_back(entry.path());
+  }
+  for (const auto& p : stale) std::filesystem::remove(p, error);
 }
 
 void clearRunFiles(const std::filesystem::path& dir) {
