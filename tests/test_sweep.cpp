@@ -152,6 +152,11 @@ TEST_F(Sweep, RunsInterruptedByCtrlCAreResumedNotSkipped) {
   kill(-pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
+  // The sweep itself stops gracefully too: its workers are waited for and sweep.tsv says where
+  // each run stands.
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << status;
+  ASSERT_TRUE(fs::exists(dir_ / "out" / "sweep.tsv"));
+  EXPECT_EQ(readTable(dir_ / "out" / "sweep.tsv")[1][6], "interrupted");
   while (!fs::exists(run / "summary.json") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_TRUE(fs::exists(run / "summary.json"));
@@ -167,6 +172,22 @@ TEST_F(Sweep, RunsInterruptedByCtrlCAreResumedNotSkipped) {
   EXPECT_FALSE(summary.value("interrupted", false));
   EXPECT_NE(summary.at("stages")[0].at("end").get<std::string>(), "interrupted");
   EXPECT_EQ(readTable(dir_ / "out" / "sweep.tsv")[1][6], "done");
+}
+
+// Two values of a list that are one value to the case would run one run twice into one folder.
+TEST_F(Sweep, ValuesThatResolveToTheSameRunAreRefused) {
+  std::ofstream(dir_ / "dup.ini") << "[sweep]\nparticles = 16\narea_fraction = 0.78 0.780\n";
+  EXPECT_EQ(shearjam("sweep dup.ini --out out"), 2);
+  for (const char* fragment : {"dup.ini", "[sweep] area_fraction", "\"0.78\" and \"0.780\"", "same value"})
+    EXPECT_NE(err_.find(fragment), std::string::npos) << fragment << " not in: " << err_;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "manifest.tsv"));
+  std::ofstream(dir_ / "inf.ini") << "[sweep]\nparticles = 16\nfriction = 0.5 inf INF infinity\n";
+  EXPECT_EQ(shearjam("sweep inf.ini --out out"), 2);
+  for (const char* fragment : {"[sweep] friction", "\"inf\" and \"INF\"", "same value"})
+    EXPECT_NE(err_.find(fragment), std::string::npos) << fragment << " not in: " << err_;
+  std::ofstream(dir_ / "seeds.ini") << "[sweep]\nparticles = 16\nseed = 1 2 1\n";
+  EXPECT_EQ(shearjam("sweep seeds.ini --out out"), 2);
+  EXPECT_NE(err_.find("[sweep] seed: \"1\" and \"1\""), std::string::npos) << err_;
 }
 
 TEST_F(Sweep, BadSweepFilesAreRefused) {

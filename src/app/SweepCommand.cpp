@@ -10,6 +10,7 @@
 #include "shearjam/app/CaseSchema.hpp"
 #include "shearjam/app/CommandLine.hpp"
 #include "shearjam/app/Commands.hpp"
+#include "shearjam/app/StopSignals.hpp"
 #include "shearjam/app/SweepPlan.hpp"
 #include "shearjam/app/SweepTable.hpp"
 #include "shearjam/app/WorkerPool.hpp"
@@ -144,7 +145,20 @@ int sweepCommand(const std::vector<std::string>& args) {
       work.push_back({{self, "sweep", "--task", std::to_string(t.index), "--out", dir.string()},
                       dir / "logs" / (t.name + ".log")});
   std::fprintf(stderr, "sweep: %zu runs, %zu to run with %d workers\n", tasks.size(), work.size(), jobs.value_or(1));
-  const std::vector<int> status = runPool(work, jobs.value_or(1));
+  // A stop request (Ctrl-C, SIGTERM, a scheduler's SIGHUP or SIGXCPU) goes to the running workers,
+  // which stop gracefully; no further run starts, and the table says where the sweep stopped.
+  StopSignals signals;
+  const std::vector<int> status = runPool(work, jobs.value_or(1), [] { return StopSignals::received(); });
+  if (const int signal = StopSignals::received()) {
+    const SweepTableCounts n = writeAndReportTable(dir, tasks);
+    std::size_t notStarted = 0;
+    for (int s : status) notStarted += s == -2;
+    std::fprintf(stderr,
+                 "sweep: stopped by %s: %d runs done, %d failed, %d interrupted, %zu not started (of %zu); "
+                 "the same command continues the sweep\n",
+                 stopSignalName(signal), n.done, n.failed, n.interrupted, notStarted, tasks.size());
+    return exitStatusFor(signal);
+  }
   for (std::size_t k = 0; k < work.size(); ++k)
     if (status[k] != 0)
       std::fprintf(stderr, "sweep: task %s ended with status %d (log in %s)\n", work[k].argv[3].c_str(), status[k],

@@ -1,11 +1,14 @@
 #include "shearjam/app/SweepPlan.hpp"
 
+#include <map>
 #include <sstream>
 
 #include "shearjam/app/CaseSchema.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
 #include "shearjam/io/CaseParser.hpp"
+#include "shearjam/io/NumberText.hpp"
+#include "shearjam/io/ParameterValue.hpp"
 #include "shearjam/io/TextFile.hpp"
 
 namespace shearjam::app {
@@ -45,6 +48,26 @@ std::vector<std::string> words(const std::string& s) {
   return out;
 }
 
+// A value as the case reads it: "off", "inf" (any spelling the parser takes) or the number, so
+// that 0.78 and 0.780, or inf, INF and infinity, are seen to be one value.
+std::string canonicalValue(const std::string& word) {
+  if (io::isOffWord(word)) return "off";
+  if (io::isInfinityWord(word)) return "inf";
+  if (const auto v = io::parseReal(word)) return io::formatReal(*v, 17);
+  return word;
+}
+
+// Two values of one list that resolve to the same run would run it twice into one folder.
+void refuseRepeatedValues(const std::vector<std::string>& values, const std::string& where) {
+  std::map<std::string, std::string> seen;
+  for (const std::string& v : values) {
+    const auto [it, fresh] = seen.emplace(canonicalValue(v), v);
+    if (!fresh)
+      throw InputError(where + ": " + io::quotedExcerpt(it->second) + " and " + io::quotedExcerpt(v) +
+                       " are the same value (one run); give each value once");
+  }
+}
+
 }  // namespace
 
 std::vector<SweepTask> expandSweep(const fs::path& sweepFile) {
@@ -71,6 +94,7 @@ std::vector<SweepTask> expandSweep(const fs::path& sweepFile) {
   const auto list = [&](const char* key, const char* section, const char* caseKey) {
     std::vector<std::string> v = words(sweep.string("sweep", key));
     if (v.empty()) v.push_back(reference.string(section, caseKey));
+    refuseRepeatedValues(v, where + key);
     return v;
   };
   const auto particles = list("particles", "system", "particles"), phis = list("area_fraction", "system", "area_fraction"),

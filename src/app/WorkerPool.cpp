@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <map>
 #include <stdexcept>
 
@@ -30,21 +31,33 @@ pid_t start(const WorkerJob& job) {
 
 }  // namespace
 
-std::vector<int> runPool(const std::vector<WorkerJob>& jobs, int parallel) {
+std::vector<int> runPool(const std::vector<WorkerJob>& jobs, int parallel, const std::function<int()>& stopSignal) {
   if (parallel < 1) throw std::invalid_argument("runPool: at least one worker");
-  std::vector<int> status(jobs.size(), -1);
+  std::vector<int> status(jobs.size(), -2);
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
-  while (next < jobs.size() || !running.empty()) {
-    while (next < jobs.size() && static_cast<int>(running.size()) < parallel) {
+  bool forwarded = false;
+  while (true) {
+    const int stop = stopSignal ? stopSignal() : 0;
+    if (stop != 0 && !forwarded) {
+      for (const auto& [pid, job] : running) kill(pid, stop);
+      forwarded = true;
+    }
+    while (stop == 0 && next < jobs.size() && static_cast<int>(running.size()) < parallel) {
       const pid_t pid = start(jobs[next]);
+      status[next] = -1;
       if (pid > 0) running[pid] = next;
       ++next;
     }
-    if (running.empty()) continue;
+    if (running.empty()) break;
+    // Polled rather than blocking, so that a stop request is seen (and passed on) at once.
     int raw = 0;
-    const pid_t done = waitpid(-1, &raw, 0);
+    const pid_t done = waitpid(-1, &raw, WNOHANG);
     if (done < 0) break;
+    if (done == 0) {
+      usleep(20000);
+      continue;
+    }
     const auto it = running.find(done);
     if (it == running.end()) continue;  // not one of ours
     status[it->second] = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

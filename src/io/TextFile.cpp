@@ -26,6 +26,18 @@ std::string readTextFile(const std::filesystem::path& path, std::string_view wha
   return content.str();
 }
 
+std::string quotedExcerpt(std::string_view value, std::size_t maxChars) {
+  std::string out(1, '"');
+  if (value.size() <= maxChars) {
+    out.append(value);
+    out += '"';
+    return out;
+  }
+  out.append(value.substr(0, maxChars));
+  out += "...\" (" + std::to_string(value.size()) + " characters)";
+  return out;
+}
+
 std::vector<std::string_view> splitLines(std::string_view text) {
   std::vector<std::string_view> lines;
   while (!text.empty()) {
