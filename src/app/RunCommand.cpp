@@ -18,6 +18,7 @@
 #include "shearjam/app/Checkpoint.hpp"
 #include "shearjam/app/CommandLine.hpp"
 #include "shearjam/app/Commands.hpp"
+#include "shearjam/app/MemoryEstimate.hpp"
 #include "shearjam/app/ProgressReporter.hpp"
 #include "shearjam/app/ResultJson.hpp"
 #include "shearjam/app/RunFolder.hpp"
@@ -83,24 +84,58 @@ struct PreparedRun {
   std::unique_ptr<RunFolderLock> lock;  // held from before the folder is read or written to the end
 };
 
+// One line on stderr at the start and the end of a set-up phase that takes long (N from
+// kSetupProgressParticles on), so that a large run does not look hung before its first step;
+// nothing with --quiet.
+constexpr long long kSetupProgressParticles = 2000;
+class SetupProgress {
+ public:
+  SetupProgress(bool quiet, long long particles) : shown_(!quiet && particles >= kSetupProgressParticles), n_(particles) {}
+  void begin(const char* what) const {
+    if (!shown_) return;
+    start_ = Clock::now();
+    std::fprintf(stderr, "shearjam: %lld particles: %s ...\n", n_, what);
+  }
+  void end() const {
+    if (shown_)
+      std::fprintf(stderr, "shearjam: ... done in %.1f s\n", std::chrono::duration<double>(Clock::now() - start_).count());
+  }
+
+ private:
+  bool shown_;
+  long long n_;
+  mutable Clock::time_point start_;
+};
+
 // What a checkpoint's text reads back as: the run goes on from exactly what --resume would see.
 Checkpoint throughText(const std::string& text, const fs::path& file) { return checkpointFromText(text, file.string()); }
 
 PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   PreparedRun p;
   p.theCase = std::make_unique<io::Case>(loadCase(cl));  // every case error is raised here
+  // A run too large for this machine is refused before anything of its size is allocated (with a
+  // configuration file, N is the file's: checked once it is read).
+  const bool fromFile = !p.theCase->path("system", "configuration").empty();
+  if (!fromFile) refuseBeyondMemory(p.theCase->integer("system", "particles"), "[system] particles");
   p.setup = setupFromCase(*p.theCase);
   if (!cl.overwrite) refuseFolderWithARun(dir);
+  const SetupProgress progress(cl.quiet, fromFile ? 0 : p.theCase->integer("system", "particles"));
+  progress.begin(fromFile ? "reading the configuration file" : "placing the discs at random and relaxing them (FIRE)");
   p.setup.initial = makeInitialConfiguration(*p.theCase, p.setup.scene, !cl.caseFile);
   const InitialConfiguration& init = p.setup.initial;
+  progress.end();
+  if (fromFile) refuseBeyondMemory(static_cast<long long>(init.position.size()), "[system] configuration");
   // Set the model up once here, so that a box too small for the pair list is refused before the
   // folder is touched.
   std::unique_ptr<StressControlledModel> model;
   std::vector<Real> y;
+  const SetupProgress modelProgress(cl.quiet, static_cast<long long>(init.position.size()));
+  modelProgress.begin("building the pair list and the resistance matrix's ordering");
   explainBoxTooSmall(*p.theCase, [&] {
     model = std::make_unique<StressControlledModel>(p.setup.scene);
     y = model->makeState(init.position, init.angle, init.strain);
   });
+  modelProgress.end();
   for (const std::string& w : init.warnings) std::fprintf(stderr, "shearjam: warning: %s\n", w.c_str());
 
   // The input is accepted: only now the folder is made (or cleared), under its lock; whether it

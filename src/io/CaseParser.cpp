@@ -34,7 +34,8 @@ struct Assignment {
   int line = 0;  // in the file; 0 for --set
 };
 
-std::string inQuotes(std::string_view text) { return "\"" + std::string(text) + "\""; }
+// At most 80 characters of a bad value (quotedExcerpt).
+std::string inQuotes(std::string_view text) { return quotedExcerpt(text); }
 std::string label(std::string_view section, std::string_view key) {
   return "[" + std::string(section) + "] " + std::string(key);
 }
@@ -285,7 +286,7 @@ Case parseCaseText(const std::string& text, const std::string& sourceName, const
 }
 
 Case parseCaseFile(const std::string& path, const Schema& schema, const std::vector<std::string>& overrides) {
-  return parseCaseText(readTextFile(path, "case file"), path, schema, overrides);
+  return parseCaseText(readTextFileWithLineLimit(path, "case file"), path, schema, overrides);
 }
 
 }  // namespace shearjam::io

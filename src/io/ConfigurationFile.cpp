@@ -41,16 +41,16 @@ class ConfigurationReader {
   ConfigurationData read() {
     ConfigurationData data;
     if (trimmed(nextLine("the header \"" + std::string(kHeader) + "\"")) != kHeader)
-      fail("expected the header \"" + std::string(kHeader) + "\", got \"" + std::string(current()) + "\"");
+      fail("expected the header \"" + std::string(kHeader) + "\", got " + quotedExcerpt(current()));
     const auto box = keywordLine("box", 2, "box <Lx> <Ly>");
     data.Lx = positive(box[0], "Lx");
     data.Ly = positive(box[1], "Ly");
     data.strain = finite(keywordLine("strain", 1, "strain <gamma>")[0], "the strain");
     const auto count = keywordLine("particles", 1, "particles <N>")[0];
     const auto n = parseInteger(count);
-    if (!n || *n < 0) fail("expected a particle count N >= 0, got \"" + std::string(count) + "\"");
+    if (!n || *n < 0) fail("expected a particle count N >= 0, got " + quotedExcerpt(count));
     if (trimmed(nextLine("the column line \"" + std::string(kColumns) + "\"")) != kColumns)
-      fail("expected the column line \"" + std::string(kColumns) + "\", got \"" + std::string(current()) + "\"");
+      fail("expected the column line \"" + std::string(kColumns) + "\", got " + quotedExcerpt(current()));
 
     const auto particles = static_cast<std::size_t>(*n);
     for (std::size_t i = 0; i < particles; ++i) {
@@ -64,15 +64,15 @@ class ConfigurationReader {
         fail("expected 5 fields \"id radius x y angle\", got " + std::to_string(fields.size()));
       const auto id = parseInteger(fields[0]);
       if (!id || *id != static_cast<long long>(i))
-        fail("expected particle id " + std::to_string(i) + ", got \"" + std::string(fields[0]) + "\"");
+        fail("expected particle id " + std::to_string(i) + ", got " + quotedExcerpt(fields[0]));
       data.radius.push_back(positive(fields[1], "a radius"));
       data.position.push_back({finite(fields[2], "x"), finite(fields[3], "y")});
       data.angle.push_back(finite(fields[4], "an angle"));
     }
     if (index_ < lines_.size()) {
       ++index_;
-      fail("expected the end of the file after " + std::to_string(particles) + " particles, got \"" +
-           std::string(current()) + "\"");
+      fail("expected the end of the file after " + std::to_string(particles) + " particles, got " +
+           quotedExcerpt(current()));
     }
     return data;
   }
@@ -101,20 +101,20 @@ class ConfigurationReader {
   std::vector<std::string_view> keywordLine(std::string_view keyword, std::size_t values, const std::string& form) {
     const auto fields = splitBlanks(nextLine("\"" + form + "\""));
     if (fields.size() != values + 1 || fields[0] != keyword)
-      fail("expected \"" + form + "\", got \"" + std::string(current()) + "\"");
+      fail("expected \"" + form + "\", got " + quotedExcerpt(current()));
     return {fields.begin() + 1, fields.end()};
   }
 
   double finite(std::string_view text, const std::string& what) const {
     const auto value = parseReal(text);
     if (!value || !std::isfinite(*value))
-      fail("expected " + what + " as a finite real number, got \"" + std::string(text) + "\"");
+      fail("expected " + what + " as a finite real number, got " + quotedExcerpt(text));
     return *value;
   }
 
   double positive(std::string_view text, const std::string& what) const {
     const double value = finite(text, what);
-    if (!(value > 0)) fail("expected " + what + " > 0, got \"" + std::string(text) + "\"");
+    if (!(value > 0)) fail("expected " + what + " > 0, got " + quotedExcerpt(text));
     return value;
   }
 
@@ -149,7 +149,7 @@ void writeConfiguration(const std::filesystem::path& path, const ConfigurationDa
 }
 
 ConfigurationData readConfiguration(const std::filesystem::path& path) {
-  return parseConfiguration(readTextFile(path, "configuration file"), path.string());
+  return parseConfiguration(readTextFileWithLineLimit(path, "configuration file"), path.string());
 }
 
 ConfigurationData parseConfiguration(std::string_view text, std::string_view sourceName) {

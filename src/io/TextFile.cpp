@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "shearjam/core/Errors.hpp"
 
@@ -24,6 +25,40 @@ std::string readTextFile(const std::filesystem::path& path, std::string_view wha
   content << in.rdbuf();
   if (in.bad()) throw fail("read error");
   return content.str();
+}
+
+std::string readTextFileWithLineLimit(const std::filesystem::path& path, std::string_view what,
+                                      std::size_t maxLineBytes) {
+  const auto fail = [&](const std::string& why) {
+    return InputError(path.string() + ": cannot read the " + std::string(what) + ": " + why);
+  };
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw fail("no such file");
+  if (std::filesystem::is_directory(path, error)) throw fail("it is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fail(errno != 0 ? std::strerror(errno) : "cannot open it");
+  std::string content;
+  std::vector<char> chunk(1 << 16);
+  std::size_t lineStart = 0, line = 1;
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const std::size_t got = static_cast<std::size_t>(in.gcount());
+    if (got == 0) break;
+    const std::size_t from = content.size();
+    content.append(chunk.data(), got);
+    for (std::size_t k = from; k < content.size(); ++k)
+      if (content[k] == '\n') {
+        lineStart = k + 1;
+        ++line;
+      }
+    if (content.size() - lineStart > maxLineBytes)
+      throw InputError(path.string() + ": line " + std::to_string(line) + " is longer than " +
+                       std::to_string(maxLineBytes) + " bytes: not a " + std::string(what) +
+                       " (a binary file, or one without line breaks?)");
+  }
+  if (in.bad()) throw fail("read error");
+  return content;
 }
 
 std::string quotedExcerpt(std::string_view value, std::size_t maxChars) {
