@@ -23,7 +23,11 @@ TEST_F(Cli, AFileWithoutLineBreaksIsRefusedAfterOneMegabyte) {
 
 TEST_F(Cli, ABadValueIsQuotedWithAtMost80Characters) {
   const std::string huge(5000, '7');
-  const Outcome o = shearjam("run --set system.area_fraction=x" + huge + " --out out");
+  // Built by appending: GCC 12 gives a false -Wrestrict for "..." + std::string (PR 105329).
+  std::string args = "run --set system.area_fraction=x";
+  args += huge;
+  args += " --out out";
+  const Outcome o = shearjam(args);
   EXPECT_EQ(o.status, 2) << o.err;
   EXPECT_NE(o.err.find("[system] area_fraction"), std::string::npos) << o.err.substr(0, 400);
   EXPECT_NE(o.err.find("(5001 characters)"), std::string::npos) << o.err.substr(0, 400);
