@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "shearjam/app/Checkpoint.hpp"
+#include "shearjam/app/StallWatch.hpp"
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/geometry/RandomPacking.hpp"
@@ -85,7 +86,7 @@ io::Schema build() {
       s.add(d);
     }
   for (const auto& list : {stagePlanParameters(), integrate::integratorParameters(), toleranceParameters(),
-                           recorderParameters(), checkpointParameters()})
+                           recorderParameters(), checkpointParameters(), stallParameters()})
     for (const auto& d : list) s.add(d);
   return s;
 }

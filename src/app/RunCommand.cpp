@@ -27,6 +27,7 @@
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/app/RunSetup.hpp"
 #include "shearjam/app/StageAnalysis.hpp"
+#include "shearjam/app/StallWatch.hpp"
 #include "shearjam/app/StopSignals.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
@@ -80,6 +81,7 @@ struct PreparedRun {
   Checkpoint checkpoint;
   io::TsvTable rows{RunRecorder::timeSeriesColumns()};
   io::Json run;  // run.json as written
+  StallBounds stall;
   bool finished = false;
   std::unique_ptr<RunFolderLock> lock;  // held from before the folder is read or written to the end
 };
@@ -118,6 +120,7 @@ PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   const bool fromFile = !p.theCase->path("system", "configuration").empty();
   if (!fromFile) refuseBeyondMemory(p.theCase->integer("system", "particles"), "[system] particles");
   p.setup = setupFromCase(*p.theCase);
+  p.stall = stallBoundsFromCase(*p.theCase);
   if (!cl.overwrite) refuseFolderWithARun(dir);
   const SetupProgress progress(cl.quiet, fromFile ? 0 : p.theCase->integer("system", "particles"));
   progress.begin(fromFile ? "reading the configuration file" : "placing the discs at random and relaxing them (FIRE)");
@@ -203,6 +206,7 @@ PreparedRun prepareResume(const fs::path& dir) {
   });
   p.theCase = std::make_unique<io::Case>(io::parseCaseText(caseText, runFile.string(), caseSchema()));
   p.setup = setupFromCase(*p.theCase);
+  p.stall = stallBoundsFromCase(*p.theCase);
   const std::string initialText = io::readTextFile(dir / "initial.conf", "initial configuration");
   const io::ConfigurationData initial = io::parseConfiguration(initialText, (dir / "initial.conf").string());
   p.setup.scene.lx = initial.Lx;
@@ -290,6 +294,10 @@ int reportFailure(const fs::path& dir, const NumericalError& e, ShearProtocol& p
   f["strain"] = at.state[model.layout().strain()];
   f["stage"] = at.stage;
   f["step"] = at.steps;
+  if (const auto* stall = dynamic_cast<const StallError*>(&e)) {
+    f["stalled"] = true;
+    f["step_size"] = stall->stepSize();
+  }
   try {
     const Evaluation& ev = model.evaluate(at.state.data());
     Real worst = 0;
@@ -327,6 +335,8 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
   io::TsvTable rows = p.rows;
   auto segmentStart = Clock::now();
   const auto elapsed = [&] { return k.wallSeconds + std::chrono::duration<double>(Clock::now() - segmentStart).count(); };
+  // One watch for all segments: its window runs on across the checkpoint restarts.
+  StallWatch stall(p.stall, k.position);
   while (true) {
     StressControlledModel model(setup.scene);
     model.toleranceScales() = setup.tolerances;
@@ -339,6 +349,7 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
     RunRecorder recorder(dir, model, setup.output.snapshotStrain, k.recorder);
     recorder.restoreTable(rows);
     protocol.addObserver(recorder);
+    protocol.addObserver(stall);
     std::optional<RaiseAfterSteps> raise;
     if (cl.raiseAfterSteps) protocol.addObserver(raise.emplace(protocol, *cl.raiseAfterSteps));
     if (!cl.quiet) protocol.addObserver(progress);
