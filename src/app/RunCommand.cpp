@@ -4,7 +4,8 @@
 //  - the run goes in segments of output.checkpoint_steps steps; after each one it writes a
 //    checkpoint and goes on *from that checkpoint*, through the same code as --resume, so that a
 //    run killed at any moment and resumed gives bitwise the files of one that never stopped;
-//  - SIGINT/SIGTERM stop it after the current step with a summary (exit 130/143);
+//  - SIGINT, SIGTERM, SIGHUP and SIGXCPU stop it after the current step with a summary (exit
+//    128 + the signal; StopSignals.hpp); a closed stdout or stderr does not stop it;
 //  - a numerical failure writes failure.json and the last good configuration (exit 3).
 #include <chrono>
 #include <csignal>
@@ -17,13 +18,16 @@
 #include "shearjam/app/Checkpoint.hpp"
 #include "shearjam/app/CommandLine.hpp"
 #include "shearjam/app/Commands.hpp"
+#include "shearjam/app/MemoryEstimate.hpp"
 #include "shearjam/app/ProgressReporter.hpp"
 #include "shearjam/app/ResultJson.hpp"
 #include "shearjam/app/RunFolder.hpp"
+#include "shearjam/app/RunFolderLock.hpp"
 #include "shearjam/app/RunMetadata.hpp"
 #include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/app/RunSetup.hpp"
 #include "shearjam/app/StageAnalysis.hpp"
+#include "shearjam/app/StallWatch.hpp"
 #include "shearjam/app/StopSignals.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/AtomicFile.hpp"
@@ -44,9 +48,12 @@ const char* const kRunHelp =
     "       shearjam run --resume DIR [--quiet]\n"
     "Runs CASE.ini (or the embedded default case) and writes its results into DIR (default: out).\n"
     "A folder that holds a run is refused unless --overwrite (which removes that run's files);\n"
-    "--resume continues the run in DIR from DIR/checkpoint.json. Ctrl-C (SIGINT) or SIGTERM stop\n"
-    "the run after the current step with a summary; a second one stops it at once.\n"
-    "(--raise-after-steps N:SIGNAL, for tests: raise SIGNAL (INT, TERM, KILL) after N steps.)\n";
+    "--resume continues the run in DIR from DIR/checkpoint.json. Ctrl-C (SIGINT), SIGTERM, SIGHUP or\n"
+    "SIGXCPU stop the run after the current step with a summary (a repeat within a second counts as\n"
+    "the same request); a second SIGINT or SIGTERM later stops it at once. A closed stdout or stderr\n"
+    "does not stop it.\n"
+    "(--raise-after-steps N:SIGNAL, for tests: raise SIGNAL (INT, TERM, TERMx2, HUP, XCPU, PIPE, KILL)\n"
+    "after N steps.)\n";
 
 io::Json stagesJson(const std::vector<StageResult>& stages) {
   io::Json a = io::Json::array();
@@ -75,36 +82,73 @@ struct PreparedRun {
   Checkpoint checkpoint;
   io::TsvTable rows{RunRecorder::timeSeriesColumns()};
   io::Json run;  // run.json as written
+  StallBounds stall;
   bool finished = false;
+  std::unique_ptr<RunFolderLock> lock;  // held from before the folder is read or written to the end
 };
 
-std::string checkpointText(const Checkpoint& k) { return io::dumpJson(checkpointJson(k)); }
+// One line on stderr at the start and the end of a set-up phase that takes long (N from
+// kSetupProgressParticles on), so that a large run does not look hung before its first step;
+// nothing with --quiet.
+constexpr long long kSetupProgressParticles = 2000;
+class SetupProgress {
+ public:
+  SetupProgress(bool quiet, long long particles) : shown_(!quiet && particles >= kSetupProgressParticles), n_(particles) {}
+  void begin(const char* what) const {
+    if (!shown_) return;
+    start_ = Clock::now();
+    std::fprintf(stderr, "shearjam: %lld particles: %s ...\n", n_, what);
+  }
+  void end() const {
+    if (shown_)
+      std::fprintf(stderr, "shearjam: ... done in %.1f s\n", std::chrono::duration<double>(Clock::now() - start_).count());
+  }
+
+ private:
+  bool shown_;
+  long long n_;
+  mutable Clock::time_point start_;
+};
 
 // What a checkpoint's text reads back as: the run goes on from exactly what --resume would see.
-Checkpoint throughText(const std::string& text, const fs::path& file) {
-  return checkpointFromJson(io::parseJson(text, file.string()), file.string());
-}
+Checkpoint throughText(const std::string& text, const fs::path& file) { return checkpointFromText(text, file.string()); }
 
 PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   PreparedRun p;
   p.theCase = std::make_unique<io::Case>(loadCase(cl));  // every case error is raised here
+  // A run too large for this machine is refused before anything of its size is allocated (with a
+  // configuration file, N is the file's: checked once it is read).
+  const bool fromFile = !p.theCase->path("system", "configuration").empty();
+  if (!fromFile) refuseBeyondMemory(p.theCase->integer("system", "particles"), "[system] particles");
   p.setup = setupFromCase(*p.theCase);
+  p.stall = stallBoundsFromCase(*p.theCase);
   if (!cl.overwrite) refuseFolderWithARun(dir);
+  const SetupProgress progress(cl.quiet, fromFile ? 0 : p.theCase->integer("system", "particles"));
+  progress.begin(fromFile ? "reading the configuration file" : "placing the discs at random and relaxing them (FIRE)");
   p.setup.initial = makeInitialConfiguration(*p.theCase, p.setup.scene, !cl.caseFile);
   const InitialConfiguration& init = p.setup.initial;
+  progress.end();
+  if (fromFile) refuseBeyondMemory(static_cast<long long>(init.position.size()), "[system] configuration");
   // Set the model up once here, so that a box too small for the pair list is refused before the
   // folder is touched.
   std::unique_ptr<StressControlledModel> model;
   std::vector<Real> y;
+  const SetupProgress modelProgress(cl.quiet, static_cast<long long>(init.position.size()));
+  modelProgress.begin("building the pair list and the resistance matrix's ordering");
   explainBoxTooSmall(*p.theCase, [&] {
     model = std::make_unique<StressControlledModel>(p.setup.scene);
     y = model->makeState(init.position, init.angle, init.strain);
   });
+  modelProgress.end();
   for (const std::string& w : init.warnings) std::fprintf(stderr, "shearjam: warning: %s\n", w.c_str());
 
-  // The input is accepted: only now the folder is made (or cleared).
-  if (cl.overwrite) clearRunFiles(dir);
+  // The input is accepted: only now the folder is made (or cleared), under its lock; whether it
+  // holds a run is asked again under the lock, since another process may have started one.
   fs::create_directories(dir);
+  p.lock = std::make_unique<RunFolderLock>(dir);
+  if (!cl.overwrite) refuseFolderWithARun(dir);
+  // --overwrite: the old run's files; otherwise what a start cut short left (files but no run.json).
+  clearRunFiles(dir);
   const std::string initialText = io::formatConfiguration(configurationOf(*model, y));
   io::writeFileAtomically(dir / "initial.conf", initialText);
   const std::string caseText = p.theCase->toIni();
@@ -129,7 +173,6 @@ PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
     run["seed"] = p.theCase->integer("system", "seed");
   else
     run["configuration_file"] = fs::absolute(init.file).string();
-  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
 
   // The checkpoint of the initial state: a run killed before its first periodic checkpoint resumes too.
   Checkpoint& k = p.checkpoint;
@@ -141,19 +184,30 @@ PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   const std::string text = checkpointText(k);
   io::writeFileAtomically(dir / "checkpoint.json", text);
   k = throughText(text, dir / "checkpoint.json");
+  // Last of the first files: a folder with run.json has everything a resume needs, one without it
+  // holds no run yet (a kill or a full disk before this point) and `run` starts it afresh.
+  io::writeFileAtomically(dir / "run.json", io::dumpJson(run, 1));
   return p;
 }
 
 PreparedRun prepareResume(const fs::path& dir) {
   PreparedRun p;
   const fs::path runFile = dir / "run.json";
-  if (!fs::exists(runFile)) throw InputError(runFile.string() + ": not a shearjam run folder (no run.json)");
+  if (!fs::exists(runFile)) {
+    if (!runFilesIn(dir).empty())
+      throw InputError(dir.string() + ": not a shearjam run folder (no run.json): the files of a run whose start was "
+                       "cut short; start it again with shearjam run (no --overwrite needed)");
+    throw InputError(runFile.string() + ": not a shearjam run folder (no run.json)");
+  }
+  p.lock = std::make_unique<RunFolderLock>(dir);
+  removeStaleTemporaries(dir);  // of writes cut short by a kill; no other process writes here now
   p.run = io::readJsonFile(runFile, "run record");
   const auto [caseText, recordedHash] = io::readJsonFields(runFile.string(), [&] {
     return std::pair{p.run.at("case").get<std::string>(), p.run.at("run_hash").get<std::string>()};
   });
   p.theCase = std::make_unique<io::Case>(io::parseCaseText(caseText, runFile.string(), caseSchema()));
   p.setup = setupFromCase(*p.theCase);
+  p.stall = stallBoundsFromCase(*p.theCase);
   const std::string initialText = io::readTextFile(dir / "initial.conf", "initial configuration");
   const io::ConfigurationData initial = io::parseConfiguration(initialText, (dir / "initial.conf").string());
   p.setup.scene.lx = initial.Lx;
@@ -167,19 +221,22 @@ PreparedRun prepareResume(const fs::path& dir) {
   p.checkpoint = readCheckpoint(checkpointFile);
   checkCheckpointFits(p.checkpoint, checkpointFile.string(), hash, p.setup.plan.stresses.size(),
                       initial.radius.size());
+  // Everything the run goes on from is checked before any work: the springs against the
+  // contacts of the checkpoint's configuration, and the files the checkpoint vouches for.
+  {
+    StressControlledModel model(p.setup.scene);
+    checkSpringsFitContacts(p.checkpoint, checkpointFile.string(), model);
+  }
+  const std::string rows = checkVouchedFiles(p.checkpoint, checkpointFile.string(), dir);
   p.finished = p.checkpoint.position.stage == static_cast<int>(p.setup.plan.stresses.size());
   if (p.finished) return p;
   // The time series up to the checkpoint; later rows are written again. A run killed before its
   // first periodic checkpoint may have written none.
   if (p.checkpoint.recorder.timeseriesRows == 0) return p;
-  const io::TsvData old = io::readTsv(dir / "timeseries.tsv");
+  const io::TsvData old = io::parseTsv(rows, (dir / "timeseries.tsv").string());
   if (old.names != RunRecorder::timeSeriesColumns())
     throw InputError((dir / "timeseries.tsv").string() + ": not the columns this shearjam writes");
-  if (old.rows.size() < p.checkpoint.recorder.timeseriesRows)
-    throw InputError((dir / "timeseries.tsv").string() + ": " + std::to_string(old.rows.size()) +
-                     " rows, fewer than the " + std::to_string(p.checkpoint.recorder.timeseriesRows) +
-                     " of the checkpoint");
-  for (std::size_t r = 0; r < p.checkpoint.recorder.timeseriesRows; ++r) p.rows.addRow(old.rows[r]);
+  for (const auto& row : old.rows) p.rows.addRow(row);
   return p;
 }
 
@@ -194,17 +251,26 @@ class RaiseAfterSteps final : public ProtocolObserver {
     } catch (const std::exception&) {
       throw InputError("--raise-after-steps: expected N:SIGNAL, got '" + spec + "'");
     }
-    signal_ = name == "INT" ? SIGINT : name == "TERM" ? SIGTERM : name == "KILL" ? SIGKILL : 0;
-    if (signal_ == 0 || steps_ <= 0) throw InputError("--raise-after-steps: expected N:INT|TERM|KILL, got '" + spec + "'");
+    const std::pair<const char*, int> names[] = {{"INT", SIGINT},   {"TERM", SIGTERM}, {"KILL", SIGKILL},
+                                                 {"HUP", SIGHUP},   {"XCPU", SIGXCPU}, {"PIPE", SIGPIPE},
+                                                 {"TERMx2", SIGTERM}};
+    for (const auto& [n, s] : names)
+      if (name == n) signal_ = s;
+    twice_ = name == "TERMx2";
+    if (signal_ == 0 || steps_ <= 0)
+      throw InputError("--raise-after-steps: expected N:INT|TERM|TERMx2|HUP|XCPU|PIPE|KILL, got '" + spec + "'");
   }
   void onStep(int, Real, Real, Real, long, const StageWork&) override {
-    if (protocol_.position().steps == steps_) std::raise(signal_);
+    if (protocol_.position().steps != steps_) return;
+    std::raise(signal_);
+    if (twice_) std::raise(signal_);  // a repeat at once, as GNU timeout sends one to the group too
   }
 
  private:
   const ShearProtocol& protocol_;
   long steps_ = 0;
   int signal_ = 0;
+  bool twice_ = false;
 };
 
 // The stages with Z_min over the sampler's fixed strain interval.
@@ -236,6 +302,10 @@ int reportFailure(const fs::path& dir, const NumericalError& e, ShearProtocol& p
   f["strain"] = at.state[model.layout().strain()];
   f["stage"] = at.stage;
   f["step"] = at.steps;
+  if (const auto* stall = dynamic_cast<const StallError*>(&e)) {
+    f["stalled"] = true;
+    f["step_size"] = stall->stepSize();
+  }
   try {
     const Evaluation& ev = model.evaluate(at.state.data());
     Real worst = 0;
@@ -273,18 +343,24 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
   io::TsvTable rows = p.rows;
   auto segmentStart = Clock::now();
   const auto elapsed = [&] { return k.wallSeconds + std::chrono::duration<double>(Clock::now() - segmentStart).count(); };
+  // One watch for all segments: its window runs on across the checkpoint restarts.
+  StallWatch stall(p.stall, k.position);
   while (true) {
     StressControlledModel model(setup.scene);
     model.toleranceScales() = setup.tolerances;
     const ProtocolPosition start = restoreModel(model, k);
     ShearProtocol protocol(model, setup.integrator, setup.plan);
-    protocol.setPauses(setup.output.checkpointSteps, [] { return StopSignals::received() != 0; });
+    protocol.setPauses(setup.output.checkpointSteps, [] {
+      StopSignals::reassert();
+      return StopSignals::received() != 0;
+    });
     RunRecorder recorder(dir, model, setup.output.snapshotStrain, k.recorder);
     recorder.restoreTable(rows);
     protocol.addObserver(recorder);
     ZminSampler zmin(currentZOf(model, protocol), setup.output.zminStrainInterval, k.zmin);
     protocol.addObserver(zmin);  // before the progress reporter, which prints its Z_min
     progress.setZminSampler(&zmin);
+    protocol.addObserver(stall);
     std::optional<RaiseAfterSteps> raise;
     if (cl.raiseAfterSteps) protocol.addObserver(raise.emplace(protocol, *cl.raiseAfterSteps));
     if (!cl.quiet) protocol.addObserver(progress);
@@ -315,7 +391,7 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
       std::fprintf(stderr,
                    "shearjam: stopped by %s in stage %d at t = %g (step %ld); summary.json marks it interrupted; "
                    "shearjam run --resume %s continues from step %ld\n",
-                   signal == SIGINT ? "SIGINT" : "SIGTERM", at.stage, at.time, at.steps, dir.c_str(), k.position.steps);
+                   stopSignalName(signal), at.stage, at.time, at.steps, dir.c_str(), k.position.steps);
       return exitStatusFor(signal);
     }
     io::writeConfiguration(dir / "final.conf", configurationOf(model, result.finalState));
