@@ -62,6 +62,16 @@ bool isSnapshotName(const std::string& name, int number, const char* suffix) {
   return true;
 }
 
+// A shearjam checkpoint of the version this build reads, or a refusal that says which it is.
+void checkFormatAndVersion(const io::Json& c, std::string_view source) {
+    if (!c.is_object() || !c.contains("format") || c.at("format") != kFormat)
+      refuse(source, "not a shearjam checkpoint (no \"format\": \"shearjam checkpoint\")");
+    const long version = integral(c.at("version"), "\"version\"", source);
+    if (version != kCheckpointVersion)
+      refuse(source, "checkpoint format version " + std::to_string(version) + ", this shearjam reads version " +
+                         std::to_string(kCheckpointVersion) + " only: rerun the case");
+}
+
 }  // namespace
 
 Checkpoint captureCheckpoint(const ShearProtocol& protocol, const StressControlledModel& model,
@@ -145,12 +155,7 @@ io::Json checkpointJson(const Checkpoint& k) {
 
 Checkpoint checkpointFromJson(const io::Json& c, std::string_view source) {
   return io::readJsonFields(source, [&] {
-    if (!c.is_object() || !c.contains("format") || c.at("format") != kFormat)
-      refuse(source, "not a shearjam checkpoint (no \"format\": \"shearjam checkpoint\")");
-    const long version = integral(c.at("version"), "\"version\"", source);
-    if (version != kCheckpointVersion)
-      refuse(source, "checkpoint format version " + std::to_string(version) + ", this shearjam reads version " +
-                         std::to_string(kCheckpointVersion) + " only: rerun the case");
+    checkFormatAndVersion(c, source);
     Checkpoint k;
     k.runHash = c.at("run_hash").get<std::string>();
     ProtocolPosition& p = k.position;
@@ -274,12 +279,7 @@ Checkpoint checkpointFromText(std::string_view text, std::string_view source) {
   const io::Json c = io::parseJson(text, source);
   // The format and version first, so that an older checkpoint is named as such.
   io::readJsonFields(source, [&] {
-    if (!c.is_object() || !c.contains("format") || c.at("format") != kFormat)
-      refuse(source, "not a shearjam checkpoint (no \"format\": \"shearjam checkpoint\")");
-    const long version = integral(c.at("version"), "\"version\"", source);
-    if (version != kCheckpointVersion)
-      refuse(source, "checkpoint format version " + std::to_string(version) + ", this shearjam reads version " +
-                         std::to_string(kCheckpointVersion) + " only: rerun the case");
+    checkFormatAndVersion(c, source);
   });
   const std::string problem = io::checksumMemberProblem(text);
   if (!problem.empty()) refuse(source, problem);

@@ -10,34 +10,37 @@
 
 namespace shearjam::io {
 
-std::string readTextFile(const std::filesystem::path& path, std::string_view what) {
-  const auto fail = [&](const std::string& why) {
-    return InputError(path.string() + ": cannot read the " + std::string(what) + ": " + why);
-  };
+namespace {
+
+InputError readFailure(const std::filesystem::path& path, std::string_view what, const std::string& why) {
+  return InputError(path.string() + ": cannot read the " + std::string(what) + ": " + why);
+}
+
+// The file opened for reading, or an InputError that names it and says why not.
+std::ifstream openForReading(const std::filesystem::path& path, std::string_view what) {
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw fail("no such file");
+  if (!std::filesystem::exists(path, error)) throw readFailure(path, what, "no such file");
   // An ifstream opens a directory without complaint and then reads nothing.
-  if (std::filesystem::is_directory(path, error)) throw fail("it is a directory");
+  if (std::filesystem::is_directory(path, error)) throw readFailure(path, what, "it is a directory");
   errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw fail(errno != 0 ? std::strerror(errno) : "cannot open it");
+  if (!in) throw readFailure(path, what, errno != 0 ? std::strerror(errno) : "cannot open it");
+  return in;
+}
+
+}  // namespace
+
+std::string readTextFile(const std::filesystem::path& path, std::string_view what) {
+  std::ifstream in = openForReading(path, what);
   std::ostringstream content;
   content << in.rdbuf();
-  if (in.bad()) throw fail("read error");
+  if (in.bad()) throw readFailure(path, what, "read error");
   return content.str();
 }
 
 std::string readTextFileWithLineLimit(const std::filesystem::path& path, std::string_view what,
                                       std::size_t maxLineBytes) {
-  const auto fail = [&](const std::string& why) {
-    return InputError(path.string() + ": cannot read the " + std::string(what) + ": " + why);
-  };
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw fail("no such file");
-  if (std::filesystem::is_directory(path, error)) throw fail("it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw fail(errno != 0 ? std::strerror(errno) : "cannot open it");
+  std::ifstream in = openForReading(path, what);
   std::string content;
   std::vector<char> chunk(1 << 16);
   std::size_t lineStart = 0, line = 1;
@@ -57,7 +60,7 @@ std::string readTextFileWithLineLimit(const std::filesystem::path& path, std::st
                        std::to_string(maxLineBytes) + " bytes: not a " + std::string(what) +
                        " (a binary file, or one without line breaks?)");
   }
-  if (in.bad()) throw fail("read error");
+  if (in.bad()) throw readFailure(path, what, "read error");
   return content;
 }
 
