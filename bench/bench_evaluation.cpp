@@ -47,6 +47,17 @@ void BM_Evaluation(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 
+// One evaluation of the located contact events' excursion (StressControlledModel::modeExcursion):
+// a geometry pass over the pair list, no factorisation. A located event calls it once per
+// accepted step and ~10-20 times while it bisects; compare with BM_Evaluation at the same N.
+void BM_ModeExcursion(benchmark::State& state) {
+  Fixture& f = fixture(static_cast<int>(state.range(0)));
+  f.model->lockModes(true);
+  for (auto _ : state) benchmark::DoNotOptimize(f.model->modeExcursion(f.y.data(), 1e-4));
+  f.model->lockModes(false);
+  state.SetComplexityN(state.range(0));
+}
+
 void BM_PairListRebuild(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   Fixture& f = fixture(n);
@@ -104,6 +115,7 @@ void BM_NewtonFactorize(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PairListRebuild)->Arg(250)->Arg(1000)->Arg(4000)->Arg(16000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_ModeExcursion)->Arg(250)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
 // Second argument: the skin in hundredths of a, 0 for the default (BM_Evaluation/N/0 is the table's).
 BENCHMARK(BM_Evaluation)
     ->ArgsProduct({{250, 1000, 4000, 16000}, {0}})
