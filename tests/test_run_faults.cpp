@@ -76,6 +76,20 @@ TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
   expectSameResults(path("whole"), path("again"));
 }
 
+// With located contact events (rtol below 2e-5: contact_events = auto locates them) the held
+// contact phases are those of the gaps at the last accepted state, so a checkpoint needs nothing
+// more and a killed run resumes to the same files, per-stage event counts included.
+TEST_F(Cli, RunsWithLocatedContactEventsResumeToTheBitwiseSameResults) {
+  const std::string located = kCase + " --set integrator.rtol=1e-6 --set protocol.max_strain=0.1";
+  ASSERT_EQ(shearjam("run " + located + " --out whole").status, 0);
+  const io::Json s = io::parseJson(readFile(path("whole") / "summary.json"));
+  ASSERT_GT(s.at("stages").at(0).at("work").at("located_events").get<long>(), 0) << "no event was located";
+  ASSERT_EQ(shearjam("run " + located + " --raise-after-steps 450:KILL --out cut").status, 137);
+  const Outcome resumed = shearjam("run --quiet --resume cut");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  expectSameResults(path("whole"), path("cut"));
+}
+
 // Two signals in a row are one request (StopSignals.hpp): a graceful stop, every file whole.
 TEST_F(Cli, RepeatedSignalIsOneStopAndLeavesEveryFileWhole) {
   ASSERT_EQ(shearjam("run " + kCase + " --out whole").status, 0);
