@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "CliHarness.hpp"
+#include "shearjam/app/RunSetup.hpp"
 #include "shearjam/io/Json.hpp"
 
 namespace shearjam {
@@ -29,6 +30,12 @@ TEST_F(Cli, NoStrainProgressOverTheWindowIsAStall) {
   EXPECT_GT(f.at("time").get<double>(), 0);
   EXPECT_TRUE(f.contains("strain"));
   EXPECT_EQ(f.at("stage").get<int>(), 0);
+  // Which block of the error estimate limits the step (a centre, an angle, a spring or the strain).
+  const std::string limit = f.at("limited_by").get<std::string>();
+  EXPECT_NE(limit.find("largest weighted local error"), std::string::npos) << limit;
+  EXPECT_TRUE(limit.find("particle") != std::string::npos || limit.find("spring") != std::string::npos ||
+              limit.find("strain") != std::string::npos)
+      << limit;
   EXPECT_TRUE(fs::exists(path("s") / "checkpoint.json"));
   EXPECT_TRUE(fs::exists(path("s") / "last_good.conf"));
 }
@@ -41,6 +48,21 @@ TEST_F(Cli, AStepBelowTheFloorIsAStall) {
   EXPECT_NE(f.at("error").get<std::string>().find("below [integrator] min_step = 1e+06"), std::string::npos)
       << f.dump();
   EXPECT_LT(f.at("step_size").get<double>(), 1e6);
+}
+
+// An rtol the centres' rounding cannot honour is refused at the start, with the smallest allowed.
+TEST_F(Cli, AnRtolBelowWhatDoublePrecisionHonoursIsRefusedWithTheSmallestAllowed) {
+  const Outcome o = shearjam(kRun + "--set integrator.rtol=1e-14 --out tight");
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("[integrator] rtol = 1e-14 is below what double precision can honour"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("the smallest rtol allowed here is"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(path("tight") / "run.json")) << "refused before the folder was started";
+  // The floor grows with the box: 1e-12 (which located contact events take through at N = 64,
+  // docs/performance.md) stays allowed up to N = 4000 at phi = 0.77 (L = 18.6 ... 147 a).
+  EXPECT_LT(app::smallestHonouredRtol(18.6, 18.6, 1), 1e-12);
+  EXPECT_LT(app::smallestHonouredRtol(147, 147, 1), 1e-12);
+  EXPECT_GT(app::smallestHonouredRtol(18.6, 18.6, 1), 1e-14);
 }
 
 }  // namespace

@@ -128,6 +128,7 @@ PreparedRun prepareFresh(const CommandLine& cl, const fs::path& dir) {
   p.setup.initial = makeInitialConfiguration(*p.theCase, p.setup.scene, !cl.caseFile);
   const InitialConfiguration& init = p.setup.initial;
   progress.end();
+  refuseUnreachableTolerance(*p.theCase, p.setup);
   if (fromFile) refuseBeyondMemory(static_cast<long long>(init.position.size()), "[system] configuration");
   // Set the model up once here, so that a box too small for the pair list is refused before the
   // folder is touched.
@@ -305,6 +306,7 @@ int reportFailure(const fs::path& dir, const NumericalError& e, ShearProtocol& p
   if (const auto* stall = dynamic_cast<const StallError*>(&e)) {
     f["stalled"] = true;
     f["step_size"] = stall->stepSize();
+    if (!stall->limitedBy().empty()) f["limited_by"] = stall->limitedBy();
   }
   try {
     const Evaluation& ev = model.evaluate(at.state.data());
@@ -361,6 +363,7 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
     protocol.addObserver(zmin);  // before the progress reporter, which prints its Z_min
     progress.setZminSampler(&zmin);
     protocol.addObserver(stall);
+    stall.describeLimitWith([&protocol] { return protocol.largestLocalError(); });
     std::optional<RaiseAfterSteps> raise;
     if (cl.raiseAfterSteps) protocol.addObserver(raise.emplace(protocol, *cl.raiseAfterSteps));
     if (!cl.quiet) protocol.addObserver(progress);

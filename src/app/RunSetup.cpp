@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "shearjam/app/ConfigurationCheck.hpp"
 
@@ -183,6 +185,29 @@ InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, b
     init.warnings.push_back(origin(c, "system", "area_fraction") + ": [system] area_fraction = " + c.string("system", "area_fraction") +
                             ": the relaxed random packing still has large overlaps: " + w);
   return init;
+}
+
+Real smallestHonouredRtol(Real lx, Real ly, Real positionScale) {
+  const Real rounding = std::numeric_limits<Real>::epsilon() * (lx + ly);
+  // One significant digit, rounded up: the value a user can type back.
+  const Real floor = 10 * rounding / positionScale;
+  const Real decade = std::pow(10.0, std::floor(std::log10(floor)));
+  return std::ceil(floor / decade) * decade;
+}
+
+void refuseUnreachableTolerance(const io::Case& c, const RunSetup& s) {
+  if (s.integrator.method != integrate::Method::Bdf) return;
+  const Real smallest = smallestHonouredRtol(s.scene.lx, s.scene.ly, s.tolerances.position);
+  if (s.integrator.rtol >= smallest) return;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                ": [integrator] rtol = %s is below what double precision can honour in this box (%.4g x %.4g a): "
+                "the centres are rounded to about %.2g a, against a tolerance of rtol x scale_position = %.2g a; "
+                "the smallest rtol allowed here is %.0e",
+                c.string("integrator", "rtol").c_str(), s.scene.lx, s.scene.ly,
+                std::numeric_limits<Real>::epsilon() * (s.scene.lx + s.scene.ly), s.integrator.rtol * s.tolerances.position,
+                smallest);
+  throw InputError(origin(c, "integrator", "rtol") + text);
 }
 
 }  // namespace shearjam::app

@@ -16,6 +16,11 @@ StallBounds stallBoundsFromCase(const io::Case& c) {
 StallWatch::StallWatch(StallBounds bounds, const ProtocolPosition& from)
     : bounds_(bounds), stage_(from.stage), lastTime_(from.time) {}
 
+StallError StallWatch::stall(const std::string& what, Real stepSize) const {
+  const std::string limit = limit_ ? limit_() : std::string();
+  return StallError(limit.empty() ? what : what + "; " + limit, stepSize, limit);
+}
+
 void StallWatch::onStep(int stage, Real time, Real stageStrain, Real, long steps, const StageWork&) {
   const Real h = time - lastTime_;
   lastTime_ = time;
@@ -24,7 +29,7 @@ void StallWatch::onStep(int stage, Real time, Real stageStrain, Real, long steps
     std::snprintf(text, sizeof text,
                   "stalled: step %ld of stage %d was %.3g t0 long, below [integrator] min_step = %.3g", steps, stage, h,
                   bounds_.minStep);
-    throw StallError(text, h);
+    throw stall(text, h);
   }
   if (!windowStarted_ || stage != stage_) {
     stage_ = stage;
@@ -40,7 +45,7 @@ void StallWatch::onStep(int stage, Real time, Real stageStrain, Real, long steps
                   "[integrator] stall_strain = %.3g over stall_steps = %ld (last step %.3g t0)",
                   std::abs(stageStrain - windowStrain_), steps - windowSteps_, stage, bounds_.stallStrain,
                   bounds_.stallSteps, h);
-    throw StallError(text, h);
+    throw stall(text, h);
   }
   windowSteps_ = steps;
   windowStrain_ = stageStrain;

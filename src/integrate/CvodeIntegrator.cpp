@@ -439,6 +439,11 @@ SolverCounters CvodeIntegrator::counters() const {
   return total;
 }
 
+std::string CvodeIntegrator::largestLocalError() const {
+  if (!impl_->cvode) return {};
+  return impl_->largestLocalError();
+}
+
 Real CvodeIntegrator::lastStepSize() const {
   impl_->requireMemory("lastStepSize");
   Real h = 0;

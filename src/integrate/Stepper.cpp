@@ -20,6 +20,7 @@ class FiniteDifferenceNewtonStepper final : public Stepper {
   const Real* state() const override { return cvode_.state(); }
   Real time() const override { return cvode_.time(); }
   SolverCounters counters() const override { return cvode_.counters(); }
+  std::string largestLocalError() const override { return cvode_.largestLocalError(); }
 
  private:
   std::unique_ptr<FiniteDifferenceNewton> wrapper_;

@@ -39,6 +39,10 @@ StageWork ShearProtocol::work() const {
   return w;
 }
 
+std::string ShearProtocol::largestLocalError() const {
+  return integrator_ ? integrator_->largestLocalError() : std::string();
+}
+
 void ShearProtocol::setPauses(long everySteps, std::function<bool()> stopRequested) {
   pauseEvery_ = everySteps;
   stopRequested_ = std::move(stopRequested);

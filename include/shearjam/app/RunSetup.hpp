@@ -55,6 +55,15 @@ RunSetup setupFromCase(const io::Case& c);
 // a warning, unless it comes from the embedded default case (`caseIsDefault`).
 InitialConfiguration makeInitialConfiguration(const io::Case& c, Scene& scene, bool caseIsDefault = false);
 
+// The smallest rtol the BDF route can honour in this box: the error test compares the centres'
+// changes with rtol x scale_position, and the centres themselves are rounded to eps |x| with |x|
+// up to L_x + L_y (unwrapped, sheared); below ten times that rounding the step collapses instead
+// of the error falling (issue: rtol 1e-14 at N = 64 took steps of 1e-12 t0 for ever).
+Real smallestHonouredRtol(Real lx, Real ly, Real positionScale);
+// Refuses a case whose rtol is below smallestHonouredRtol for its box, naming the key and the
+// smallest value allowed (before any integration; forward Euler does not use rtol).
+void refuseUnreachableTolerance(const io::Case& c, const RunSetup& s);
+
 // Runs `build` (which constructs a pair list) and words a "box too small" error with the keys
 // that decide the box and the list distance.
 void explainBoxTooSmall(const io::Case& c, const std::function<void()>& build);

@@ -7,6 +7,8 @@
 // The bounds are [integrator] keys (see docs/case-file.md), off unless set. One watch sees all the
 // segments of a process; its window starts afresh at every stage and in a resumed process, so a
 // resumed run detects a stall at most one window later than one that never stopped.
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "shearjam/core/Errors.hpp"
@@ -32,17 +34,23 @@ StallBounds stallBoundsFromCase(const io::Case& c);
 // What a stall report needs beyond the message.
 class StallError : public NumericalError {
  public:
-  StallError(const std::string& what, Real stepSize) : NumericalError(what), stepSize_(stepSize) {}
+  StallError(const std::string& what, Real stepSize, std::string limitedBy)
+      : NumericalError(what), stepSize_(stepSize), limitedBy_(std::move(limitedBy)) {}
   Real stepSize() const { return stepSize_; }
+  // The component whose local error estimate limits the step (empty when unknown).
+  const std::string& limitedBy() const { return limitedBy_; }
 
  private:
   Real stepSize_;
+  std::string limitedBy_;
 };
 
 class StallWatch final : public ProtocolObserver {
  public:
   // `from`: the position the segment starts at (its time is the first step's start).
   StallWatch(StallBounds bounds, const ProtocolPosition& from);
+  // Where the report finds what limits the step (the running protocol's largestLocalError).
+  void describeLimitWith(std::function<std::string()> limit) { limit_ = std::move(limit); }
   void onStep(int stage, Real time, Real stageStrain, Real shearRate, long steps, const StageWork& work) override;
 
  private:
@@ -52,6 +60,8 @@ class StallWatch final : public ProtocolObserver {
   long windowSteps_ = 0;
   Real windowStrain_ = 0;
   bool windowStarted_ = false;
+  StallError stall(const std::string& what, Real stepSize) const;
+  std::function<std::string()> limit_;
 };
 
 }  // namespace shearjam::app

@@ -57,6 +57,7 @@ class CvodeIntegrator final : public Stepper {
   void setMaxStep(Real h);
 
   SolverCounters counters() const override;  // totals, including the live CVODE memory
+  std::string largestLocalError() const override;
   Real lastStepSize() const;        // 0 before the first step
   int lastOrder() const;
 

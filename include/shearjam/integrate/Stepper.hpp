@@ -3,6 +3,7 @@
 // time. Two implementations: CvodeIntegrator (BDF, the default) and ExplicitEulerIntegrator (the
 // paper's scheme, kept as a baseline). Knows nothing about particles.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "shearjam/core/Types.hpp"
@@ -41,6 +42,9 @@ class Stepper {
   virtual const Real* state() const = 0;  // y at time()
   virtual Real time() const = 0;          // time of the last returned state
   virtual SolverCounters counters() const = 0;
+  // Which component dominates the last step's weighted local error estimate, in the system's words
+  // (OdeSystem::describeComponent): what limits the step. Empty where the stepper has no estimate.
+  virtual std::string largestLocalError() const { return {}; }
 };
 
 // The stepper that settings.method names.

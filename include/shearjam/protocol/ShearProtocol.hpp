@@ -118,6 +118,9 @@ class ShearProtocol {
   long pairListBuilds() const;
   // The whole run's work with its events, including the earlier runs of a resumed one.
   StageWork work() const;
+  // What limits the running integrator's step (integrate::Stepper::largestLocalError); empty
+  // outside resume().
+  std::string largestLocalError() const;
 
  private:
   // nullopt when the stage pauses or stops before its end (status_ says which).
