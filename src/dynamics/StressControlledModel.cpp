@@ -107,7 +107,6 @@ void StressControlledModel::newtonSolve(Real* b) { newton_->solve(b); }
 void StressControlledModel::errorWeights(const Real*, Real rtol, Real* w) const {
   fillErrorWeights(state_.layout(), scales_, scene_.radius, state_.slots(), box_.ly(), rtol, w);
   springTolerance_ = rtol * scales_.spring;
-
 }
 
 Real StressControlledModel::displacementRate(const Real* y, const Real* ydot) const {
