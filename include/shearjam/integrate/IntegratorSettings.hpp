@@ -37,8 +37,9 @@ enum class ModeEvents {
 };
 // The tightest rtol at which "auto" still crosses the kinks inside steps. Measured
 // (docs/performance.md, "Contact events"): at rtol 1e-4 a located event and its restart cost 2-3x
-// the steps of crossing the kink under error control; at 1e-5 about the same; at 1e-8 and 1e-10
-// located events win (the sigma = 0 stage at N = 64, rtol 1e-10: 4480 steps against 33727).
+// the steps of crossing the kink under error control; at 1e-5 as many steps per event but 25 %
+// fewer per unit strain (N = 128, 4 seeds); at 1e-8 and tighter located events win by far (the
+// sigma = 0 stage at N = 64, rtol 1e-10: 4480 steps against 33727).
 constexpr Real kLocatedEventsBelowRtol = 2e-5;
 // [integrator] contact_events for relative tolerance rtol ("auto": by the measured crossover).
 inline ModeEvents modeEventsNamed(const std::string& name, Real rtol) {
