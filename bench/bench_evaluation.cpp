@@ -47,13 +47,18 @@ void BM_Evaluation(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 
-// One evaluation of the located contact events' excursion (StressControlledModel::modeExcursion):
-// a geometry pass over the pair list, no factorisation. A located event calls it once per
+// One evaluation of the located contact events' excursion (StressControlledModel::modeExcursion)
+// at a state not evaluated before: a geometry pass over the pair list, no factorisation (at a
+// step's end it reads the gaps of the roots' evaluation instead). A located event calls it once per
 // accepted step and ~10-20 times while it bisects; compare with BM_Evaluation at the same N.
 void BM_ModeExcursion(benchmark::State& state) {
   Fixture& f = fixture(static_cast<int>(state.range(0)));
   f.model->lockModes(true);
-  for (auto _ : state) benchmark::DoNotOptimize(f.model->modeExcursion(f.y.data(), 1e-4));
+  Real bump = 0;
+  for (auto _ : state) {
+    f.y[0] += (bump = -bump + 1e-12);  // a state the model has not evaluated: the search's case
+    benchmark::DoNotOptimize(f.model->modeExcursion(f.y.data(), 1e-4));
+  }
   f.model->lockModes(false);
   state.SetComplexityN(state.range(0));
 }

@@ -11,6 +11,8 @@
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/Checksum.hpp"
 #include "shearjam/io/TextFile.hpp"
+#include "shearjam/physics/NormalContact.hpp"
+#include "shearjam/physics/PairGeometry.hpp"
 
 namespace shearjam::app {
 namespace {
@@ -313,16 +315,29 @@ void checkCheckpointFits(const Checkpoint& k, std::string_view source, const std
                          " that are not a pair of the " + std::to_string(particles) + " particles");
 }
 
-void checkSpringsFitContacts(const Checkpoint& k, std::string_view source, StressControlledModel& model) {
+namespace {
+
+// The checkpoint's centres and angles (unwrapped, as in the state).
+struct CheckpointCentres {
+  std::vector<Vec2> x;
+  std::vector<Real> angle;
+};
+CheckpointCentres centresOf(const Checkpoint& k) {
   const std::size_t n = (k.position.state.size() - 1) / 3;
-  std::vector<Vec2> x(n);
-  std::vector<Real> angle(n);
+  CheckpointCentres c{std::vector<Vec2>(n), std::vector<Real>(n)};
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = {k.position.state[3 * i], k.position.state[3 * i + 1]};
-    angle[i] = k.position.state[3 * i + 2];
+    c.x[i] = {k.position.state[3 * i], k.position.state[3 * i + 1]};
+    c.angle[i] = k.position.state[3 * i + 2];
   }
+  return c;
+}
+
+}  // namespace
+
+void checkSpringsFitContacts(const Checkpoint& k, std::string_view source, StressControlledModel& model) {
+  const CheckpointCentres c = centresOf(k);
   const Real strain = k.position.state.back();
-  model.makeState(x, angle, strain);
+  model.makeState(c.x, c.angle, strain);
   if (model.layout().springCapacity == 0) {
     if (!k.springs.empty())
       refuse(source, std::to_string(k.springs.size()) + " springs, but the case has no friction (no springs)");
@@ -332,16 +347,14 @@ void checkSpringsFitContacts(const Checkpoint& k, std::string_view source, Stres
   for (const auto& s : k.springs)
     if (!recorded.insert(s.pair).second)
       refuse(source, "two springs for particles " + std::to_string(s.pair.i) + " and " + std::to_string(s.pair.j));
-  const std::vector<Real>& radius = model.scene().radius;
   for (const PairIndex& pair : model.pairList().pairs()) {
-    const Separation sep = model.box().separation(x[pair.i], x[pair.j], strain);
-    const Real gap = std::hypot(sep.r.x, sep.r.y) - radius[pair.i] - radius[pair.j];
-    if (gap < 0 && recorded.count(pair) == 0) {
+    const PairGeometry g = makePairGeometry(model.box(), c.x, model.scene().radius, pair, strain);
+    if (NormalContact::inContact(g) && recorded.count(pair) == 0) {
       char text[200];
       std::snprintf(text, sizeof text,
                     "particles %d and %d are in contact (gap %.3g) but it holds no spring for them "
                     "(every listed pair has one)",
-                    pair.i, pair.j, gap);
+                    pair.i, pair.j, g.gap);
       refuse(source, text);
     }
   }
@@ -387,15 +400,9 @@ std::string checkVouchedFiles(const Checkpoint& k, std::string_view source, cons
 }
 
 ProtocolPosition restoreModel(StressControlledModel& model, const Checkpoint& k) {
-  const std::size_t n = (k.position.state.size() - 1) / 3;
-  std::vector<Vec2> x(n);
-  std::vector<Real> angle(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = {k.position.state[3 * i], k.position.state[3 * i + 1]};
-    angle[i] = k.position.state[3 * i + 2];
-  }
+  const CheckpointCentres c = centresOf(k);
   ProtocolPosition p = k.position;
-  p.state = model.makeState(x, angle, k.position.state.back());
+  p.state = model.makeState(c.x, c.angle, k.position.state.back());
   model.restoreSprings(k.springs, p.state);
   return p;
 }

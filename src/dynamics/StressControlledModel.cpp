@@ -71,11 +71,13 @@ void StressControlledModel::restoreSprings(const std::vector<SpringRecord>& reco
   invalidate();
 }
 
-const Evaluation& StressControlledModel::evaluate(const Real* y) {
+bool StressControlledModel::cached(const Real* y) const {
   const Index n = size();
-  if (static_cast<Index>(cache_.state.size()) == n &&
-      std::memcmp(cache_.state.data(), y, sizeof(Real) * n) == 0)
-    return cache_;
+  return static_cast<Index>(cache_.state.size()) == n && std::memcmp(cache_.state.data(), y, sizeof(Real) * n) == 0;
+}
+
+const Evaluation& StressControlledModel::evaluate(const Real* y) {
+  if (cached(y)) return cache_;
   try {
     computeEvaluation(y, cache_);
   } catch (...) {
@@ -177,13 +179,19 @@ Real StressControlledModel::modeExcursion(const Real* y, Real rtol) {
   if (!lockPhases_) return 0;
   const Real ramp = terms_.springs()->law().rampWidth();
   const Real tolerance = rtol * (ramp > 0 ? ramp : scales_.position);
-  const StateLayout& L = state_.layout();
-  scratchPositions_.resize(L.particles);
-  for (Index i = 0; i < L.particles; ++i) scratchPositions_[i] = {y[L.x(i)], y[L.y(i)]};
-  pairGeometryAt(scratchPositions_, y[L.strain()], scratchPairs_);
+  // At a step's end the root functions have usually evaluated y already: its gaps are in the cache.
+  // Inside the search for a crossing they are not, and only the geometry is computed.
+  const std::vector<PairGeometry>* pairs = &cache_.pairs;
+  if (!cached(y)) {
+    const StateLayout& L = state_.layout();
+    scratchPositions_.resize(L.particles);
+    for (Index i = 0; i < L.particles; ++i) scratchPositions_[i] = {y[L.x(i)], y[L.y(i)]};
+    pairGeometryAt(scratchPositions_, y[L.strain()], scratchPairs_);
+    pairs = &scratchPairs_;
+  }
   Real worst = -1e300;
-  for (std::size_t k = 0; k < scratchPairs_.size(); ++k)
-    worst = std::max(worst, phases_.excursion(phases_.held()[k], scratchPairs_[k].gap));
+  for (std::size_t k = 0; k < pairs->size(); ++k)
+    worst = std::max(worst, phases_.excursion(phases_.held()[k], (*pairs)[k].gap));
   return worst / tolerance;
 }
 

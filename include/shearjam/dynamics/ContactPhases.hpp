@@ -34,7 +34,6 @@ struct ContactEventCounts {
     a.rampCrossings -= b.rampCrossings;
     return a;
   }
-  bool operator==(const ContactEventCounts&) const = default;
 };
 
 class ContactPhases {

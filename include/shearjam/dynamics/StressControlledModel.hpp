@@ -103,6 +103,7 @@ class StressControlledModel final : public integrate::OdeSystem {
 
  private:
   void invalidate() { cache_.state.clear(); }
+  bool cached(const Real* y) const;
   void rebuildPairList(const std::vector<Vec2>& positions, Real strain);
   // ModelEvaluation.cpp: one evaluation, its steps in order.
   void computeEvaluation(const Real* y, Evaluation& e);

@@ -56,13 +56,9 @@ class TangentialSpring {
   // min(1, d / d_e) for the overlap d of a contact; with a locked phase (PairGeometry::lockedPhase)
   // 0 Open, d / d_e Engaging (continued linearly past both ends), 1 Engaged.
   Real engagement(const PairGeometry& g) const;
-  // The overlap over which the force engages: d_e with mu = infinity, 0 (no ramp) otherwise.
+  // The overlap over which the force engages: d_e with mu = infinity, 0 (no ramp) otherwise; the
+  // spring's kinks are at h = 0 and d = -h = d_e (dynamics/ContactPhases).
   Real rampWidth() const { return finiteFriction() ? 0 : p_.engagementOverlap; }
-  // The phase the gap h gives: the kinks of the spring's laws are at h = 0 and at d = -h = d_e.
-  ContactPhase phaseOfGap(Real gap) const {
-    if (!(gap < 0)) return ContactPhase::Open;
-    return -gap < rampWidth() ? ContactPhase::Engaging : ContactPhase::Engaged;
-  }
   // (F_i, T_i, F_j, T_j) for spring value s.
   PairVector force(const PairGeometry& g, Real s) const;
   // d(force on i)/d(r_ij) at fixed s: -(k_t s e / r) n t^T (from dt/dr = -n t^T / r), plus the

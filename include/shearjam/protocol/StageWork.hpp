@@ -18,16 +18,6 @@ struct StageWork {
   long events() const { return contacts.total() + slipSwitches; }
   // Steps per event; 0 when there was none.
   double stepsPerEvent() const { return events() > 0 ? static_cast<double>(solver.steps) / events() : 0.0; }
-
-  StageWork& operator+=(const StageWork& o) {
-    solver += o.solver;
-    resistanceFactorizations += o.resistanceFactorizations;
-    contacts += o.contacts;
-    slipSwitches += o.slipSwitches;
-    return *this;
-  }
-  friend StageWork operator+(StageWork a, const StageWork& b) { return a += b; }
-  bool operator==(const StageWork&) const = default;
 };
 
 // a - b for counters that only grow (the work of a stage: the run's totals at its end minus at its start).
