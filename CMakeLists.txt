@@ -29,40 +29,82 @@ if(SHEARJAM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Version string for outputs (git describe when available).
+# JSON_DIAGNOSTICS: a wrong member in a file read back names its JSON path (/finished_stages/0/Z).
+# Every translation unit that sees nlohmann/json must agree on it.
+add_compile_definitions(JSON_DIAGNOSTICS=1)
+
+# The layers of docs/architecture.md, one static library each (tests/layering_test.py checks that this
+# graph and the document's table agree). A layer names the layers it USES; its sources see the
+# headers of those layers and of what they use in turn, and of no other: each layer compiles against
+# its own include tree in the build folder (links to include/shearjam/<layer>), so an include of a
+# layer it may not use fails to compile (tests/layer_build_test.sh shows it).
+function(shearjam_layer name)
+  cmake_parse_arguments(L "" "" "USES;LINKS;SOURCES" ${ARGN})
+  set(visible ${name})
+  set(deps)
+  foreach(dep IN LISTS L_USES)
+    get_property(seen GLOBAL PROPERTY SHEARJAM_LAYER_SEES_${dep})
+    if(NOT seen)
+      message(FATAL_ERROR "layer ${name} uses ${dep}, which is not declared before it")
+    endif()
+    list(APPEND visible ${seen})
+    list(APPEND deps shearjam_${dep})
+  endforeach()
+  list(REMOVE_DUPLICATES visible)
+  set_property(GLOBAL PROPERTY SHEARJAM_LAYER_SEES_${name} ${visible})
+  set(tree ${CMAKE_BINARY_DIR}/layers/${name})
+  file(REMOVE_RECURSE ${tree})
+  file(MAKE_DIRECTORY ${tree}/shearjam)
+  foreach(layer IN LISTS visible)
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/include/shearjam/${layer} ${tree}/shearjam/${layer} SYMBOLIC)
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  list(REMOVE_ITEM sources ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
+  add_library(shearjam_${name} STATIC ${sources} ${L_SOURCES})
+  target_include_directories(shearjam_${name} PRIVATE ${tree})
+  target_link_libraries(shearjam_${name} PUBLIC ${deps} ${L_LINKS})
+endfunction()
+
+# Version string for outputs (git describe when available), in one generated file.
 execute_process(COMMAND git describe --always --dirty --tags
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE SHEARJAM_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SHEARJAM_GIT_DESCRIBE)
   set(SHEARJAM_GIT_DESCRIBE "${PROJECT_VERSION}")
 endif()
+configure_file(${CMAKE_SOURCE_DIR}/cmake/Version.cpp.in ${CMAKE_BINARY_DIR}/generated/Version.cpp @ONLY)
 
-file(GLOB_RECURSE SHEARJAM_LIB_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/src/core/*.cpp ${CMAKE_SOURCE_DIR}/src/geometry/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/linalg/*.cpp ${CMAKE_SOURCE_DIR}/src/physics/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/dynamics/*.cpp ${CMAKE_SOURCE_DIR}/src/integrate/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/protocol/*.cpp ${CMAKE_SOURCE_DIR}/src/analysis/*.cpp
-     ${CMAKE_SOURCE_DIR}/src/io/*.cpp)
-add_library(shearjam_lib STATIC ${SHEARJAM_LIB_SOURCES})
-target_include_directories(shearjam_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${KLU_INCLUDE_DIR})
-target_link_libraries(shearjam_lib PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsolklu
-                      ${KLU_LIBRARY} ${CHOLMOD_LIBRARY} ${AMD_LIBRARY} Eigen3::Eigen Boost::program_options
-                      nlohmann_json::nlohmann_json)
-# JSON_DIAGNOSTICS: a wrong member in a file read back names its JSON path (/finished_stages/0/Z).
-target_compile_definitions(shearjam_lib PUBLIC SHEARJAM_VERSION="${SHEARJAM_GIT_DESCRIBE}" JSON_DIAGNOSTICS=1)
+shearjam_layer(core SOURCES ${CMAKE_BINARY_DIR}/generated/Version.cpp)
+shearjam_layer(geometry USES core)
+shearjam_layer(linalg USES core LINKS ${KLU_LIBRARY} ${CHOLMOD_LIBRARY} ${AMD_LIBRARY} Eigen3::Eigen)
+target_include_directories(shearjam_linalg PUBLIC ${KLU_INCLUDE_DIR})
+shearjam_layer(physics USES core geometry LINKS Eigen3::Eigen)
+shearjam_layer(integrate USES core
+               LINKS SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsolklu Eigen3::Eigen)
+shearjam_layer(dynamics USES core geometry linalg physics integrate)
+shearjam_layer(analysis USES core geometry)
+shearjam_layer(protocol USES core integrate dynamics analysis)
+shearjam_layer(io USES core LINKS nlohmann_json::nlohmann_json)
+shearjam_layer(casefile USES core io LINKS Boost::program_options)
+shearjam_layer(run USES core io casefile analysis protocol)
+shearjam_layer(sweep USES run)
+shearjam_layer(analyse USES run)
+shearjam_layer(cli USES run sweep analyse)
 
-# The command line: everything but main() is a library so the tests can drive it directly.
-file(GLOB SHEARJAM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
-list(REMOVE_ITEM SHEARJAM_APP_SOURCES ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
-add_library(shearjam_app STATIC ${SHEARJAM_APP_SOURCES})
-target_link_libraries(shearjam_app PUBLIC shearjam_lib)
-add_executable(shearjam ${CMAKE_SOURCE_DIR}/src/app/main.cpp)
-target_link_libraries(shearjam PRIVATE shearjam_app)
+# The command line: main() alone; the commands are libraries so the tests can drive them directly.
+add_executable(shearjam ${CMAKE_SOURCE_DIR}/src/cli/main.cpp)
+target_include_directories(shearjam PRIVATE ${CMAKE_BINARY_DIR}/layers/cli)
+target_link_libraries(shearjam PRIVATE shearjam_cli)
+
+# Tests and benchmarks see every layer.
+add_library(shearjam_all INTERFACE)
+target_include_directories(shearjam_all INTERFACE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(shearjam_all INTERFACE shearjam_cli)
 
 enable_testing()
 file(GLOB SHEARJAM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
 add_executable(shearjam_tests ${SHEARJAM_TEST_SOURCES})
-target_link_libraries(shearjam_tests PRIVATE shearjam_app GTest::gtest GTest::gtest_main)
+target_link_libraries(shearjam_tests PRIVATE shearjam_all GTest::gtest GTest::gtest_main)
 add_dependencies(shearjam_tests shearjam)
 target_compile_definitions(shearjam_tests PRIVATE
   SHEARJAM_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/data"
@@ -73,7 +115,7 @@ gtest_discover_tests(shearjam_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # The stability suite: hard cases that must stay numerically stable (ctest -L stability).
 file(GLOB SHEARJAM_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/stability/*.cpp)
 add_executable(shearjam_stability_tests ${SHEARJAM_STABILITY_SOURCES})
-target_link_libraries(shearjam_stability_tests PRIVATE shearjam_app GTest::gtest GTest::gtest_main)
+target_link_libraries(shearjam_stability_tests PRIVATE shearjam_all GTest::gtest GTest::gtest_main)
 gtest_discover_tests(shearjam_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS stability)
 
 # The paper's figures from a real run and sweep (Debian's python3-matplotlib, scripts/install-deps.sh).
@@ -86,9 +128,20 @@ add_test(NAME Validation.ReportFromASweepAndTheShippedTables
          COMMAND ${CMAKE_SOURCE_DIR}/tests/validation_report_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
 set_tests_properties(Validation.ReportFromASweepAndTheShippedTables PROPERTIES TIMEOUT 600)
 
-# Layers that hold: no include points down the table of docs/architecture.md.
+# Layers that hold: the build's graph is docs/architecture.md's, and no include leaves it.
 add_test(NAME Architecture.IncludesRespectTheLayers
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/layering_test.py ${CMAKE_SOURCE_DIR})
+# ... and the build enforces it: two probes compiled as sources of the integrate layer.
+foreach(probe allowed:integrate_sees_core upward:integrate_sees_physics)
+  string(REPLACE ":" ";" probe ${probe})
+  list(GET probe 0 kind)
+  list(GET probe 1 file)
+  add_library(shearjam_layer_probe_${kind} OBJECT EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/tests/layering/${file}.cpp)
+  target_include_directories(shearjam_layer_probe_${kind} PRIVATE ${CMAKE_BINARY_DIR}/layers/integrate)
+  target_link_libraries(shearjam_layer_probe_${kind} PRIVATE shearjam_integrate)
+endforeach()
+add_test(NAME Architecture.AnUpwardIncludeFailsToCompile
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/layer_build_test.sh ${CMAKE_BINARY_DIR})
 
 # The smoke sweep as a job array on a real single-node Slurm (Debian's slurm-wlm and munge; root).
 add_test(NAME Slurm.SweepRunsAsAJobArray
@@ -100,6 +153,6 @@ if(SHEARJAM_BENCH)
   file(GLOB SHEARJAM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   if(benchmark_FOUND AND SHEARJAM_BENCH_SOURCES)
     add_executable(shearjam_bench ${SHEARJAM_BENCH_SOURCES})
-    target_link_libraries(shearjam_bench PRIVATE shearjam_app benchmark::benchmark)  # the fixture builds scenes as users do (tests/UserDefaults.hpp)
+    target_link_libraries(shearjam_bench PRIVATE shearjam_all benchmark::benchmark)  # the fixture builds scenes as users do (tests/UserDefaults.hpp)
   endif()
 endif()

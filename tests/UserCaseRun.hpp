@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "shearjam/app/CaseSchema.hpp"
-#include "shearjam/app/RunSetup.hpp"
-#include "shearjam/io/CaseParser.hpp"
+#include "shearjam/casefile/CaseParser.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
+#include "shearjam/run/CaseSchema.hpp"
+#include "shearjam/run/RunSetup.hpp"
 
 namespace shearjam::testing {
 

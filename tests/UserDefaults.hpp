@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "shearjam/app/CaseSchema.hpp"
-#include "shearjam/app/RunSetup.hpp"
-#include "shearjam/io/CaseParser.hpp"
+#include "shearjam/casefile/CaseParser.hpp"
+#include "shearjam/run/CaseSchema.hpp"
+#include "shearjam/run/RunSetup.hpp"
 
 namespace shearjam::testing {
 

@@ -8,9 +8,9 @@
 #include <set>
 
 #include "CliHarness.hpp"
-#include "shearjam/app/CaseSchema.hpp"
-#include "shearjam/app/SweepPlan.hpp"
-#include "shearjam/io/CaseParser.hpp"
+#include "shearjam/casefile/CaseParser.hpp"
+#include "shearjam/run/CaseSchema.hpp"
+#include "shearjam/sweep/SweepPlan.hpp"
 
 namespace shearjam {
 namespace {

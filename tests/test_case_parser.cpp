@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "shearjam/casefile/Case.hpp"
+#include "shearjam/casefile/CaseParser.hpp"
+#include "shearjam/casefile/EditDistance.hpp"
+#include "shearjam/casefile/Schema.hpp"
+#include "shearjam/casefile/SchemaDocs.hpp"
 #include "shearjam/core/Errors.hpp"
-#include "shearjam/io/Case.hpp"
-#include "shearjam/io/CaseParser.hpp"
-#include "shearjam/io/EditDistance.hpp"
-#include "shearjam/io/Schema.hpp"
-#include "shearjam/io/SchemaDocs.hpp"
 
 namespace {
 

@@ -9,9 +9,9 @@
 #include <functional>
 
 #include "CliHarness.hpp"
-#include "shearjam/app/Checkpoint.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/io/TsvTable.hpp"
+#include "shearjam/run/Checkpoint.hpp"
 
 namespace shearjam {
 namespace {

@@ -12,9 +12,9 @@
 #include <random>
 
 #include "CliHarness.hpp"
-#include "shearjam/app/Commands.hpp"
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/io/Json.hpp"
+#include "shearjam/run/RunCommand.hpp"
 
 namespace shearjam {
 namespace {

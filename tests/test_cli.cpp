@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "shearjam/app/CaseSchema.hpp"
-#include "shearjam/io/Case.hpp"
-#include "shearjam/io/CaseParser.hpp"
+#include "shearjam/casefile/Case.hpp"
+#include "shearjam/casefile/CaseParser.hpp"
 #include "shearjam/io/ConfigurationFile.hpp"
 #include "shearjam/io/Json.hpp"
 #include "shearjam/io/TsvTable.hpp"
+#include "shearjam/run/CaseSchema.hpp"
 #include "CliHarness.hpp"
 
 namespace shearjam {

@@ -9,13 +9,13 @@
 
 #include "CliHarness.hpp"
 #include "UserDefaults.hpp"
-#include "shearjam/app/CaseSchema.hpp"
-#include "shearjam/app/Checkpoint.hpp"
-#include "shearjam/app/ConfigurationCheck.hpp"
-#include "shearjam/app/RunSetup.hpp"
+#include "shearjam/casefile/CaseParser.hpp"
 #include "shearjam/dynamics/StressControlledModel.hpp"
-#include "shearjam/io/CaseParser.hpp"
 #include "shearjam/io/ConfigurationFile.hpp"
+#include "shearjam/run/CaseSchema.hpp"
+#include "shearjam/run/Checkpoint.hpp"
+#include "shearjam/run/ConfigurationCheck.hpp"
+#include "shearjam/run/RunSetup.hpp"
 
 namespace shearjam {
 namespace {

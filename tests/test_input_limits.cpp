@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "CliHarness.hpp"
-#include "shearjam/app/MemoryEstimate.hpp"
+#include "shearjam/run/MemoryEstimate.hpp"
 
 namespace shearjam {
 namespace {

@@ -15,9 +15,9 @@
 #include <unistd.h>
 
 #include "TestScenes.hpp"
-#include "shearjam/app/RunRecorder.hpp"
 #include "shearjam/io/TsvTable.hpp"
 #include "shearjam/protocol/Sample.hpp"
+#include "shearjam/run/RunRecorder.hpp"
 
 namespace shearjam {
 namespace {

@@ -1,6 +1,7 @@
 // What a run survives (README "Outputs"): SIGKILL, SIGINT and SIGTERM at several points followed
-// by --resume give byte for byte the files of a run that never stopped; a second signal stops at
-// once without breaking a file (a repeat within a second is the same request, test_stop_signals);
+// by --resume give byte for byte the files of a run that never stopped; a second signal a second or
+// more after the first stops the run at once without breaking a file, a repeat within a second is
+// the same request as the first;
 // one run per folder; resuming a finished run changes nothing.
 #include <gtest/gtest.h>
 
@@ -111,6 +112,27 @@ TEST_F(Cli, RepeatedSignalIsOneStopAndLeavesEveryFileWhole) {
   const Outcome resumed = shearjam("run --quiet --resume twice");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   expectSameResults(path("whole"), path("twice"));
+}
+
+// A second Ctrl-C more than a second after the first is not a repeat: it ends the run at once (killed
+// by SIGINT, not the graceful exit 130 with an interrupted summary that the first alone gives, as
+// the run at 250:INT shows), and every file is still whole: the run resumes to the uninterrupted result.
+TEST_F(Cli, ALateSecondSignalEndsTheRunAtOnceAndLeavesEveryFileWhole) {
+  ASSERT_EQ(shearjam("run " + kCase + " --out whole").status, 0);
+  const int graceful = finish(start("run " + kCase + " --raise-after-steps 250:INT --out once"));
+  ASSERT_TRUE(WIFEXITED(graceful) && WEXITSTATUS(graceful) == 130) << graceful;
+  ASSERT_TRUE(fs::exists(path("once") / "summary.json")) << "the graceful stop writes an interrupted summary";
+
+  const int status = finish(start("run " + kCase + " --raise-after-steps 250:INTlate --out late"));
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run was not ended at once: wait status " << status;
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_FALSE(fs::exists(path("late") / "summary.json")) << "the run stopped normally after the first signal";
+  EXPECT_NO_THROW(io::parseJson(readFile(path("late") / "checkpoint.json")));
+  EXPECT_NO_THROW(io::parseJson(readFile(path("late") / "run.json")));
+  EXPECT_NO_THROW(io::readTsv(path("late") / "timeseries.tsv"));
+  const Outcome resumed = shearjam("run --quiet --resume late");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  expectSameResults(path("whole"), path("late"));
 }
 
 TEST_F(Cli, ResumingAFinishedRunChangesNothing) {

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "UserCaseRun.hpp"
-#include "shearjam/app/ResultJson.hpp"
 #include "shearjam/protocol/StageOutcome.hpp"
+#include "shearjam/run/ResultJson.hpp"
 
 namespace shearjam {
 namespace {

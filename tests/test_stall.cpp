@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "CliHarness.hpp"
-#include "shearjam/app/RunSetup.hpp"
 #include "shearjam/io/Json.hpp"
+#include "shearjam/run/RunSetup.hpp"
 
 namespace shearjam {
 namespace {

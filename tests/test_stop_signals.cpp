@@ -9,8 +9,8 @@
 #include <fcntl.h>
 
 #include "CliHarness.hpp"
-#include "shearjam/app/StopSignals.hpp"
 #include "shearjam/io/Json.hpp"
+#include "shearjam/run/StopSignals.hpp"
 
 namespace shearjam {
 namespace {
