@@ -5,9 +5,11 @@
 // collision.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <ostream>
+#include <vector>
 
 #include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
@@ -17,6 +19,8 @@ namespace {
 
 // Not a user's k_n and k_t: mu k_n / k_t = 1 makes the onset angles below come out analytically.
 constexpr Real kn = 100, kt = 50, mu = 0.5;  // mu k_n / k_t = 1
+// The relative tolerance the protocol passes when it applies the roots (a run's default).
+const Real kRtol = integrate::IntegratorSettings{}.rtol;
 
 // Two discs in a large sheared box, contacts and finite friction, no lubrication: out of contact
 // gdot = sigma = 1, the discs move affinely and spin at -gdot/2.
@@ -66,7 +70,7 @@ TEST_P(ContactOnset, GapRootDecidesTheMode) {
   const Real vt = model.terms().springs()->law().slidingVelocity(e0.pairs[0]).apply(
       (PairVector() << e0.rates.segment<3>(0), e0.rates.segment<3>(3)).finished(), e0.shearRate);
   EXPECT_NEAR(vt, 1 - 2 * n.y * n.y, 1e-6);
-  const bool restart = model.applySpringRoots(found, after);
+  const bool restart = model.applySpringRoots(found, after, kRtol);
   EXPECT_EQ(restart, c.slides);
   const Real s = after[model.layout().spring(slot)];
   if (c.slides) {
@@ -104,7 +108,7 @@ TEST(ContactOpening, SlidingContactThatOpensSticksWithoutASlipSwitch) {
   const Index onset = RootIndex::firstSpring + 2 * slot + 1;
   std::vector<int> found(model.numRoots(), 0);
   found[onset] = -1;
-  ASSERT_TRUE(model.applySpringRoots(found, y));
+  ASSERT_TRUE(model.applySpringRoots(found, y, kRtol));
   ASSERT_EQ(model.springMode(slot), SpringMode::Slide);
   ASSERT_EQ(model.slipSwitches(), 1);
   // It slides along the cone for a while, then the discs separate: the stick function of the
@@ -118,7 +122,7 @@ TEST(ContactOpening, SlidingContactThatOpensSticksWithoutASlipSwitch) {
   const integrate::StepRequest request = model.afterStep(0, y.data());
   EXPECT_FALSE(request.restart) << "the mode changes only when the protocol applies the roots";
   EXPECT_EQ(model.springMode(slot), SpringMode::Slide);
-  EXPECT_TRUE(model.applySpringRoots(found, y)) << "a restart: the slot's root functions change";
+  EXPECT_TRUE(model.applySpringRoots(found, y, kRtol)) << "a restart: the slot's root functions change";
   EXPECT_EQ(model.springMode(slot), SpringMode::Stick);
   EXPECT_EQ(model.slipSwitches(), 1) << "an opening is not a slip switch";
   EXPECT_EQ(y[L.spring(slot)], spring) << "the spring is kept; it relaxes out of contact";
@@ -140,10 +144,76 @@ TEST(ContactOnsetSpring, LeftoverSpringIsDropped) {
   y[model.layout().spring(slot)] = 1e-3;
   std::vector<int> found(model.numRoots(), 0);
   found[RootIndex::firstSpring + 2 * slot + 1] = -1;
-  EXPECT_TRUE(model.applySpringRoots(found, y));
+  EXPECT_TRUE(model.applySpringRoots(found, y, kRtol));
   EXPECT_EQ(y[model.layout().spring(slot)], 0.0);
   EXPECT_EQ(model.springMode(slot), SpringMode::Stick);
 }
+
+// A spring left over from an earlier contact that is within the spring tolerance (rtol times
+// scale_spring) is kept at onset, whichever integrator runs the protocol: the tolerance comes from
+// the integrator settings, not from the BDF route's error weights (explicit Euler computes none).
+// A drop sets the spring to exactly zero, which nothing else does.
+class LeftoverSpringAtOnset : public ::testing::TestWithParam<integrate::Method> {};
+
+class SpringAtEverySample : public ProtocolObserver {
+ public:
+  SpringAtEverySample(const StressControlledModel& m, Index slot) : model_(m), slot_(slot) {}
+  void onSample(const Sample& s) override {
+    const Evaluation& e = *s.evaluation;
+    springs.push_back(e.state[model_.layout().spring(slot_)]);
+    touching = touching || NormalContact::inContact(e.pairs.at(0));
+  }
+  const StressControlledModel& model_;
+  Index slot_;
+  std::vector<Real> springs;
+  bool touching = false;
+};
+
+// The run of the test below with a leftover spring of `leftoverInTolerances` spring tolerances:
+// every sample's spring.
+std::vector<Real> springsOfRun(integrate::Method method, Real leftoverInTolerances) {
+  Scene scene = twoDiscScene(1, 1);
+  scene.friction->relaxationTime = 1;  // slow, so that the leftover is still there at onset
+  StressControlledModel model(scene);
+  const Real angle = 135 * M_PI / 180;  // the contact forms sticking (ContactOnset above)
+  const Vec2 n{std::cos(angle), std::sin(angle)}, xi{20, 20};
+  std::vector<Real> y0 = model.makeState({xi, xi + (2 + 1e-3) * n}, {0, 0}, 0);
+  const Index slot = model.springSlots().slotOf().at(0);
+  EXPECT_GE(slot, 0);
+  if (slot < 0) return {};
+  integrate::IntegratorSettings settings;
+  settings.method = method;
+  y0[model.layout().spring(slot)] = leftoverInTolerances * settings.rtol * model.toleranceScales().spring;
+  StagePlan plan;
+  plan.stresses = {1};
+  plan.maxStageStrain = 0.01;
+  plan.sampleSteps = 1;
+  ShearProtocol protocol(model, settings, plan);
+  SpringAtEverySample observed(model, slot);
+  protocol.addObserver(observed);
+  const ProtocolResult r = protocol.run(y0);
+  EXPECT_EQ(r.stages.at(0).end, StageEnd::StrainLimit);
+  EXPECT_TRUE(observed.touching) << "the discs never touched";
+  EXPECT_EQ(model.slipSwitches(), 0) << "the contact was to form sticking";
+  return observed.springs;
+}
+
+TEST_P(LeftoverSpringAtOnset, ASpringWithinTheToleranceIsKept) {
+  const std::vector<Real> springs = springsOfRun(GetParam(), 1e-2);
+  for (std::size_t k = 0; k < springs.size(); ++k)
+    ASSERT_NE(springs[k], 0.0) << "the leftover spring was dropped (sample " << k << ")";
+}
+
+TEST_P(LeftoverSpringAtOnset, ASpringBeyondTheToleranceIsDropped) {
+  const std::vector<Real> springs = springsOfRun(GetParam(), 10);
+  ASSERT_FALSE(springs.empty());
+  EXPECT_NE(springs.front(), 0.0);
+  EXPECT_NE(std::find(springs.begin(), springs.end(), 0.0), springs.end()) << "the onset kept the spring";
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, LeftoverSpringAtOnset,
+                         ::testing::Values(integrate::Method::Bdf, integrate::Method::ExplicitEuler),
+                         [](const auto& info) { return info.param == integrate::Method::Bdf ? "Bdf" : "ExplicitEuler"; });
 
 // CVODE cannot go on from a root function that is exactly zero (CV_ILL_INPUT "root found at and
 // very near t"), and a gap can be exactly zero: then the model asks for a restart.
@@ -157,7 +227,7 @@ TEST(ContactOnsetSpring, ExactlyZeroGapRestarts) {
   std::vector<int> found(model.numRoots(), 0);
   found[RootIndex::firstSpring + 2 * slot + 1] = -1;
   // n = (-0.6, 0.8): v_t = -3.2 + 2.5 = -0.7, cone rate 2.4: it sticks, and restarts all the same.
-  EXPECT_TRUE(model.applySpringRoots(found, y));
+  EXPECT_TRUE(model.applySpringRoots(found, y, kRtol));
   EXPECT_EQ(model.springMode(slot), SpringMode::Stick);
 }
 

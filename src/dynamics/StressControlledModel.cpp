@@ -108,7 +108,6 @@ void StressControlledModel::newtonSolve(Real* b) { newton_->solve(b); }
 
 void StressControlledModel::errorWeights(const Real*, Real rtol, Real* w) const {
   fillErrorWeights(state_.layout(), scales_, scene_.radius, state_.slots(), box_.ly(), rtol, w);
-  springTolerance_ = rtol * scales_.spring;
 }
 
 Real StressControlledModel::displacementRate(const Real* y, const Real* ydot) const {
@@ -141,10 +140,10 @@ std::string StressControlledModel::describeComponent(Index i) const {
 
 void StressControlledModel::roots(Real, const Real* y, Real* g) { events_.evaluate(evaluate(y), y, g); }
 
-bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std::vector<Real>& y) {
+bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std::vector<Real>& y, Real rtol) {
   if (numRoots() == RootIndex::firstSpring) return false;
   const Evaluation e = evaluate(y.data());  // a copy: the edits of y invalidate the cache
-  const bool changed = events_.applySpringRoots(found, e, y, springTolerance_);
+  const bool changed = events_.applySpringRoots(found, e, y, rtol * scales_.spring);
   if (changed) invalidate();
   return changed;
 }

@@ -177,7 +177,7 @@ bool ShearProtocol::handleStepEvents(integrate::Stepper& integrator, const integ
       ended = true;
     } else {
       std::vector<Real> edited = position_.state;
-      if (model_.applySpringRoots(found, edited)) {
+      if (model_.applySpringRoots(found, edited, settings_.rtol)) {
         position_.state = edited;
         integrator.restart(step.t, edited.data());
       }

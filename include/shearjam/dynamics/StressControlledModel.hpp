@@ -69,8 +69,10 @@ class StressControlledModel final : public integrate::OdeSystem {
 
   // Apply the stick/slip switches of the roots found at y. Returns true when a mode changed: y is
   // then edited (a spring that starts sliding is put exactly on the cone, one that sticks again
-  // just inside it) and the caller restarts the integrator from y.
-  bool applySpringRoots(const std::vector<int>& rootsFound, std::vector<Real>& y);
+  // just inside it) and the caller restarts the integrator from y. rtol is the integrator's
+  // relative tolerance: a spring left over from an earlier contact that is larger than rtol times
+  // the spring scale is dropped at onset, whichever integrator runs.
+  bool applySpringRoots(const std::vector<int>& rootsFound, std::vector<Real>& y, Real rtol);
 
   // The springs of y by pair (for checkpoints), and their restoration into a state of this model's
   // current layout (StateStore::records, StateStore::restore).
@@ -134,9 +136,6 @@ class StressControlledModel final : public integrate::OdeSystem {
 
   Real imposedStress_ = 0;
   ToleranceScales scales_;
-  // rtol times the spring scale, from the integrator's last errorWeights call: a spring left over
-  // from an earlier contact that is larger than this is dropped at onset, with a restart.
-  mutable Real springTolerance_ = 0;
   Evaluation cache_;
 };
 
