@@ -77,7 +77,7 @@ void BM_PairListRebuild(benchmark::State& state) {
 void BM_StressBreakdown(benchmark::State& state) {
   Fixture& f = fixture(static_cast<int>(state.range(0)));
   const Evaluation& e = f.model->evaluate(f.y.data());
-  for (auto _ : state) benchmark::DoNotOptimize(computeStress(*f.model, e).total.xy);
+  for (auto _ : state) benchmark::DoNotOptimize(computeStress(f.model->view(), e).total.xy);
   state.SetComplexityN(state.range(0));
 }
 
@@ -96,7 +96,7 @@ void BM_NewtonSetup(benchmark::State& state) {
 // outside the timings, as in a run between rebuilds.
 NewtonSystem preparedNewton(Fixture& f) {
   NewtonSystem newton;
-  newton.linearise(*f.model, f.model->evaluate(f.y.data()), 0);
+  newton.linearise(f.model->view(), f.model->evaluate(f.y.data()), 0);
   newton.factorize(0.01);
   return newton;
 }
@@ -105,7 +105,7 @@ void BM_NewtonLinearise(benchmark::State& state) {
   Fixture& f = fixture(static_cast<int>(state.range(0)));
   NewtonSystem newton = preparedNewton(f);
   const Evaluation& e = f.model->evaluate(f.y.data());
-  for (auto _ : state) newton.linearise(*f.model, e, 0);
+  for (auto _ : state) newton.linearise(f.model->view(), e, 0);
 }
 
 void BM_NewtonFactorize(benchmark::State& state) {

@@ -20,7 +20,7 @@ TEST(DefaultsDeclaredOnce, EffectParametersAreTheSchemas) {
   // k_t defaults to 0.5 k_n, a rule of the case (RunSetup); the struct has no value of its own, and
   // a forgotten one is refused rather than used.
   EXPECT_EQ(user.scene.friction->stiffness, 0.5 * user.scene.contact->stiffness);
-  EXPECT_THROW(TangentialSpring(TangentialSpringParameters{}, 10), InputError);
+  EXPECT_THROW(TangentialSpring(TangentialSpringParameters{}), InputError);
 }
 
 TEST(DefaultsDeclaredOnce, IntegratorSettingsAreTheSchemas) {

@@ -51,6 +51,38 @@ TEST(LeesEdwardsBox, SeparationIsImageInvariant) {
   }
 }
 
+// The pair kinematics against finite differences of the separation itself: dr_ij/dgamma at fixed
+// centres, and dr_ij/dt for centre velocities and a strain rate, for pairs across the sheared
+// boundary (m != 0) and inside it. The separation is linear in the centres and the strain within one
+// image, so a central difference is exact up to the round-off of the coordinates (~1e-9 here).
+TEST(LeesEdwardsBox, SeparationRateIsTheDerivativeOfTheSeparation) {
+  const LeesEdwardsBox box(17, 11);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<Real> u(-30, 30), v(-2, 2);
+  const Real h = 1e-5;
+  int across = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec2 xi{u(rng), u(rng)}, xj{u(rng), u(rng)}, ui{v(rng), v(rng)}, uj{v(rng), v(rng)};
+    const Real strain = 0.1 * u(rng), gdot = v(rng);
+    const Separation s = box.separation(xi, xj, strain);
+    const Separation byStrainPlus = box.separation(xi, xj, strain + h), byStrainMinus = box.separation(xi, xj, strain - h);
+    const Separation plus = box.separation(xi + h * ui, xj + h * uj, strain + h * gdot);
+    const Separation minus = box.separation(xi - h * ui, xj - h * uj, strain - h * gdot);
+    // Skip a pair whose minimum image changes inside the difference (a jump, not a rate).
+    if (byStrainPlus.image != s.image || byStrainMinus.image != s.image || plus.image != s.image ||
+        minus.image != s.image || std::abs(byStrainPlus.r.x - byStrainMinus.r.x) > 8 ||
+        std::abs(plus.r.x - minus.r.x) > 8)
+      continue;
+    across += s.image != 0;
+    const Vec2 byStrain = box.separationByStrain(s.image), rate = box.separationRate(ui, uj, s.image, gdot);
+    EXPECT_NEAR(byStrain.x, (byStrainPlus.r.x - byStrainMinus.r.x) / (2 * h), 1e-8);
+    EXPECT_NEAR(byStrain.y, (byStrainPlus.r.y - byStrainMinus.r.y) / (2 * h), 1e-8);
+    EXPECT_NEAR(rate.x, (plus.r.x - minus.r.x) / (2 * h), 1e-8);
+    EXPECT_NEAR(rate.y, (plus.r.y - minus.r.y) / (2 * h), 1e-8);
+  }
+  EXPECT_GT(across, 50) << "too few pairs across the sheared boundary";
+}
+
 // --- (b) Cell list against brute force.
 struct CellCase {
   int n;
@@ -146,7 +178,7 @@ Snapshot evaluateAt(const Scene& scene, const std::vector<Vec2>& x, Real strain,
   Snapshot s;
   s.pairs = pairs;
   s.e = model.evaluate(y.data());
-  s.stress = computeStress(model, s.e);
+  s.stress = computeStress(model.view(), s.e);
   return s;
 }
 
@@ -200,7 +232,7 @@ class ModelImages : public ::testing::TestWithParam<ImageCase> {
 
   void expectSameState(const Snapshot& s, const std::string& what) {
     EXPECT_EQ(s.pairs, reference.pairs) << what;
-    expectSameVector(s.e.contactForce, reference.e.contactForce, what + " contact force");
+    expectSameVector(s.e.directForce, reference.e.directForce, what + " contact force");
     expectSameVector(s.e.strainForcing, reference.e.strainForcing, what + " strain forcing");
     expectSameVector(s.e.velocity, reference.e.velocity, what + " non-affine velocity");
     expectSameScalar(s.e.shearRate, reference.e.shearRate, 1, what + " shear rate");

@@ -102,19 +102,19 @@ TEST(OptionalEffects, AnEffectDeclaredOnlyInTheSceneActsInTheModel) {
   model.setImposedStress(0);
   const Evaluation& e = model.evaluate(y.data());
   ASSERT_EQ(e.pairs.size(), 1u);
-  EXPECT_NEAR(e.contactForce(0), 0.3 * n.x, 1e-14);
-  EXPECT_NEAR(e.contactForce(1), 0.3 * n.y, 1e-14);
-  EXPECT_EQ(e.contactForce(3), -e.contactForce(0));
-  EXPECT_EQ(e.contactForce(2), 0.0);
+  EXPECT_NEAR(e.directForce(0), 0.3 * n.x, 1e-14);
+  EXPECT_NEAR(e.directForce(1), 0.3 * n.y, 1e-14);
+  EXPECT_EQ(e.directForce(3), -e.directForce(0));
+  EXPECT_EQ(e.directForce(2), 0.0);
   // Its stresslet sym(r, c n) is the non-contact stress, and an attraction gives a negative pressure.
-  const StressBreakdown s = computeStress(model, e);
+  const StressBreakdown s = computeStress(model.view(), e);
   const Real toStress = stressletToStress(model.box().area());
   EXPECT_NEAR(s.nonContact.xy, toStress * 0.3 * (2.4 + h) * n.x * n.y, 1e-14);
   EXPECT_EQ(s.contact.xy, 0.0);
   EXPECT_LT(s.pressure(), 0);
   // Beyond its range it is not felt.
   const std::vector<Real> far = model.makeState({{8, 8}, Vec2{8, 8} + (2.4 + 0.3) * n}, {0, 0}, 0);
-  EXPECT_EQ(model.evaluate(far.data()).contactForce.norm(), 0.0);
+  EXPECT_EQ(model.evaluate(far.data()).directForce.norm(), 0.0);
 }
 
 // An optional effect must report its stresslet apart from the contacts': a term that claims the

@@ -64,8 +64,8 @@ TEST(DirectForces, ThePairForceIsTheSumOfTheTermsAndFcIsItsAssembly) {
   DenseModel d = denseModel();
   const Evaluation& e = d.model->evaluate(d.y.data());
   const ActiveTerms& terms = d.model->terms();
-  const SpringView springs = d.model->springView(d.y.data());
-  Eigen::VectorXd assembled = Eigen::VectorXd::Zero(e.contactForce.size());
+  const SpringView springs = d.model->view().state.springView(d.y.data());
+  Eigen::VectorXd assembled = Eigen::VectorXd::Zero(e.directForce.size());
   int contacts = 0, repelling = 0;
   ASSERT_EQ(e.direct.pair.size(), e.pairs.size());
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
@@ -81,7 +81,7 @@ TEST(DirectForces, ThePairForceIsTheSumOfTheTermsAndFcIsItsAssembly) {
   }
   EXPECT_GT(contacts, 5);
   EXPECT_GT(repelling, contacts);
-  EXPECT_LT((assembled - e.contactForce).norm(), 1e-13 * e.contactForce.norm());
+  EXPECT_LT((assembled - e.directForce).norm(), 1e-13 * e.directForce.norm());
   // The stresslet sums are those of sym(r_ij, F_i) over the pairs.
   SymTensor2 all;
   for (std::size_t k = 0; k < e.pairs.size(); ++k)

@@ -76,7 +76,7 @@ TEST(PairJacobians, TangentialSpringJacobianAndSpringDerivative) {
   for (Real de : {0.0, 0.05}) {
     // k_t = 50 and d_e are inputs of this law check, which holds for any; d_e is varied on purpose.
     const TangentialSpring spring(
-        TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, de}, 20);
+        TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, de});
     for (const ContactCase& k : kContacts) {
       const Vec2 r = (k.ai + k.aj - k.overlap) * Vec2{std::cos(k.angle), std::sin(k.angle)};
       const PairGeometry g = testing::pairWithSeparation(r, k.ai, k.aj);
@@ -292,7 +292,7 @@ TEST_P(ModelJacobians, ContactForceVectorAgainstFiniteDifferences) {
   StressControlledModel& model = *f.model;
   const Eigen::MatrixXd K = handContactJacobian(model, model.evaluate(f.y.data()));
   const Eigen::MatrixXd Kfd = fdJacobian(
-      f.y, [&](const std::vector<Real>& y) { return Eigen::VectorXd(model.evaluate(y.data()).contactForce); },
+      f.y, [&](const std::vector<Real>& y) { return Eigen::VectorXd(model.evaluate(y.data()).directForce); },
       model.layout().strain());
   EXPECT_LT(relativeError(K, Kfd), kFdTolerance) << describe(v);
   // The strain column alone (only the pairs across the sheared boundary contribute to it).
@@ -322,13 +322,13 @@ TEST_P(ModelJacobians, NewtonMatrixBlocks) {
   const Evaluation e = model.evaluate(f.y.data());
   const Real gamma = 0.013, gdot = e.shearRate;
   NewtonSystem ns;
-  ns.linearise(model, e, 1);
+  ns.linearise(model.view(), e, 1);
   ns.factorize(gamma);
   const Eigen::MatrixXd M = dense(ns.matrix());
   ASSERT_EQ(M.rows(), n);
   const Eigen::MatrixXd R = Eigen::MatrixXd(model.resistance().matrix());
   const Eigen::MatrixXd Kfd = fdJacobian(
-      f.y, [&](const std::vector<Real>& y) { return Eigen::VectorXd(model.evaluate(y.data()).contactForce); },
+      f.y, [&](const std::vector<Real>& y) { return Eigen::VectorXd(model.evaluate(y.data()).directForce); },
       sc);
   const std::string what = describe(v);
 
@@ -426,7 +426,7 @@ TEST_P(ModelJacobians, NewtonMatrixBlocks) {
     const Eigen::MatrixXd dW = fdJacobian(
         f.y,
         [&](const std::vector<Real>& y) {
-          return Eigen::VectorXd::Constant(1, model.evaluate(y.data()).contactStressXY / toStress);
+          return Eigen::VectorXd::Constant(1, model.evaluate(y.data()).directStressXY / toStress);
         },
         sc);
     const Eigen::RowVectorXd dgFrozen =
@@ -455,9 +455,9 @@ class FrozenHydrodynamicsRates {
   Eigen::VectorXd operator()(const std::vector<Real>& y) const {
     const Evaluation& e = model_.evaluate(y.data());
     const StateLayout& L = model_.layout();
-    const Eigen::VectorXd Vc = resistance_.solve(e.contactForce);
+    const Eigen::VectorXd Vc = resistance_.solve(e.directForce);
     const Real toStress = 6 * M_PI / model_.box().area();
-    const Real sigmaI = e.contactStressXY - toStress * Vc.dot(strainForcing_);
+    const Real sigmaI = e.directStressXY - toStress * Vc.dot(strainForcing_);
     const Real gdot = (e.imposedStress - sigmaI) / unitRateStress_;
     const Eigen::VectorXd V = Vc + gdot * velocityUnitRate_;
     Eigen::VectorXd rates(L.size());
@@ -477,7 +477,7 @@ class FrozenHydrodynamicsRates {
       PairVector pairRates;
       pairRates << rates.segment<3>(3 * g.i), rates.segment<3>(3 * g.j);
       const Real vt = friction.slidingVelocity(g).apply(pairRates, gdot);
-      const Real cone = friction.coneRate(g, model_.terms().find<NormalContactTerm>()->law().stiffness()).apply(pairRates, gdot);
+      const Real cone = model_.terms().springs()->coneRate(g).apply(pairRates, gdot);
       rates(L.spring(slot)) = TangentialSpring::springRate(model_.springMode(slot), y[L.spring(slot)], vt, cone);
     }
     return rates;

@@ -132,7 +132,7 @@ TEST(PairLaws, ModelContactForceVectorIsAntisymmetric) {
       const Evaluation& e = model.evaluate(y.data());
       ASSERT_EQ(e.pairs.size(), 1u);
       EXPECT_EQ(e.pairs[0].image != 0, acrossBoundary);
-      const Eigen::VectorXd& F = e.contactForce;
+      const Eigen::VectorXd& F = e.directForce;
       EXPECT_NEAR(F(0), -100 * d * n.x, 1e-10);
       EXPECT_NEAR(F(1), -100 * d * n.y, 1e-10);
       EXPECT_EQ(F(3), -F(0));
@@ -148,7 +148,7 @@ TEST(PairLaws, TangentialSpringForcesOppositeTorquesSameSign) {
   for (Real de : {0.0, 0.05}) {
     // k_t = 50: the expectations use it; d_e is varied on purpose.
     const TangentialSpring spring(
-        TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, de}, 20);
+        TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, de});
     const Real e = de > 0 ? 0.01 / de : 1;
     for (const Radii& a : kRadii)
       for (Real s : {-0.03, 0.017})
@@ -173,7 +173,7 @@ TEST(PairLaws, TangentialSpringForcesOppositeTorquesSameSign) {
 class FrictionSigns : public ::testing::TestWithParam<Radii> {
  protected:
   // Signs only: any k_t; no engagement ramp, so that the force is k_t s exactly.
-  TangentialSpring spring{TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, 0}, 20};
+  TangentialSpring spring{TangentialSpringParameters{50, std::numeric_limits<Real>::infinity(), 1e-3, 0}};
 };
 
 // Two touching discs spinning in the same sense slide against each other at the contact:
@@ -225,9 +225,11 @@ TEST_P(FrictionSigns, SpringPowerIsMinusSpringEnergyRate) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<Real> u(-1, 1);
   const Real ly = 20;
+  const LeesEdwardsBox box(20, ly);
   for (int image : {0, 1, -1}) {
     PairGeometry g = testing::pairWithSeparation((a.ai + a.aj - 0.01) * Vec2{0.6, 0.8}, a.ai, a.aj);
     g.image = image;
+    g.byStrain = box.separationByStrain(image);
     for (int trial = 0; trial < 4; ++trial) {
       PairVector rates;
       for (int k = 0; k < 6; ++k) rates(k) = u(rng);

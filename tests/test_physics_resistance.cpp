@@ -74,7 +74,7 @@ TEST_P(DenseResistance, SymmetricPositiveDefiniteAndAssembledFromPairBlocks) {
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
     if (!model.terms().lubrication()->interacts(g)) continue;
-    const PairMatrix m = model.terms().lubrication()->resistance(g, model.pairCoefficients()[k]);
+    const PairMatrix m = model.terms().lubrication()->resistance(g, model.view().coefficients[k]);
     const int idx[2] = {g.i, g.j};
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) expected.block<3, 3>(3 * idx[a], 3 * idx[b]) += m.block<3, 3>(3 * a, 3 * b);

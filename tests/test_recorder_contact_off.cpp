@@ -62,7 +62,7 @@ TEST(RecorderWithContactsOff, OverlappingPairsAreRecordedWithoutForces) {
   {
     // nextSnapshotStrain = 0: the first sample writes a snapshot with its contacts file.
     app::RunRecorder recorder(dir, model, 1.0, app::RecorderPosition{});
-    const Sample s = makeSample(model, e, 0.0, 0, 0.0);
+    const Sample s = makeSample(model.view(), e, 0.0, 0, 0.0);
     EXPECT_EQ(static_cast<int>(s.contacts.size()), overlapping);
     EXPECT_EQ(s.stress.contact.xy, 0.0);
     recorder.onSample(s);

@@ -95,17 +95,17 @@ TEST(RepulsionInTheModel, ForcesAndStressOfOnePair) {
   const Evaluation& e = model.evaluate(y.data());
   ASSERT_EQ(e.pairs.size(), 1u);
   const Real F = 2 * std::exp(-h / 0.05);
-  EXPECT_NEAR(e.contactForce(0), -F * n.x, 1e-12);
-  EXPECT_NEAR(e.contactForce(1), -F * n.y, 1e-12);
-  EXPECT_EQ(e.contactForce(3), -e.contactForce(0));
-  EXPECT_EQ(e.contactForce(4), -e.contactForce(1));
-  EXPECT_EQ(e.contactForce(2), 0.0);
-  EXPECT_EQ(e.contactForce(5), 0.0);
+  EXPECT_NEAR(e.directForce(0), -F * n.x, 1e-12);
+  EXPECT_NEAR(e.directForce(1), -F * n.y, 1e-12);
+  EXPECT_EQ(e.directForce(3), -e.directForce(0));
+  EXPECT_EQ(e.directForce(4), -e.directForce(1));
+  EXPECT_EQ(e.directForce(2), 0.0);
+  EXPECT_EQ(e.directForce(5), 0.0);
   const Vec2 r = (2.4 + h) * n;
   const Real Wxy = -0.5 * F * (r.x * n.y + r.y * n.x);  // sym(r, F_i)_xy with F_i = -F n
   const Real toStress = stressletToStress(model.box().area());
   EXPECT_NEAR(e.shearRate, sigma - toStress * Wxy, 1e-12);
-  const StressBreakdown s = computeStress(model, e);
+  const StressBreakdown s = computeStress(model.view(), e);
   EXPECT_NEAR(s.nonContact.xy, toStress * Wxy, 1e-14);
   EXPECT_NEAR(s.nonContact.xx, -toStress * F * r.x * n.x, 1e-14);
   EXPECT_NEAR(s.nonContact.yy, -toStress * F * r.y * n.y, 1e-14);
@@ -130,7 +130,7 @@ TEST(RepulsionInTheModel, PairListCoversItsRange) {
   const std::vector<Real> y = model.makeState({{10, 10}, {12 + h, 10}}, {0, 0}, 0);
   const Evaluation& e = model.evaluate(y.data());
   ASSERT_EQ(e.pairs.size(), 1u);
-  EXPECT_GT(e.contactForce(3), 0.0);  // j pushed along +x
+  EXPECT_GT(e.directForce(3), 0.0);  // j pushed along +x
 }
 
 // Off (the default), the scene has no repulsion, the model none, its section is refused, and a
@@ -155,9 +155,9 @@ TEST(RepulsionSwitch, OffMeansNothingIsComputed) {
   const std::vector<Real> y = model.makeState({{8, 8}, {10.01, 8}}, {0, 0}, 0);
   model.setImposedStress(0.4);
   const Evaluation& e = model.evaluate(y.data());
-  EXPECT_EQ(e.contactForce.norm(), 0.0);
+  EXPECT_EQ(e.directForce.norm(), 0.0);
   EXPECT_EQ(e.shearRate, 0.4);
-  EXPECT_EQ(computeStress(model, e).nonContact.xy, 0.0);
+  EXPECT_EQ(computeStress(model.view(), e).nonContact.xy, 0.0);
 }
 
 }  // namespace

@@ -120,8 +120,8 @@ TEST_F(SixParticles, ResistanceMatrixMatches) {
 TEST_F(SixParticles, ForcesAndVelocitiesMatch) {
   const Evaluation& e = model->evaluate(y.data());
   expectVector(e.strainForcing, ref.at("strain_force_unit_rate"), "R_FE:E");
-  expectVector(e.contactForce, ref.at("contact_force_torque"), "F_c");
-  expectVector(e.velocityContact, ref.at("velocity_rate_independent"), "V_c");
+  expectVector(e.directForce, ref.at("contact_force_torque"), "F_c");
+  expectVector(e.velocityDirect, ref.at("velocity_rate_independent"), "V_c");
   expectVector(e.velocityUnitRate, ref.at("velocity_unit_rate"), "V_h");
   expectClose(e.shearRate, ref.at("shear_rate").get<double>(), 1, "gdot");
   expectVector(e.velocity, ref.at("velocity"), "V");
@@ -129,7 +129,7 @@ TEST_F(SixParticles, ForcesAndVelocitiesMatch) {
 
 TEST_F(SixParticles, StressesMatch) {
   const Evaluation& e = model->evaluate(y.data());
-  const StressBreakdown s = computeStress(*model, e);
+  const StressBreakdown s = computeStress(model->view(), e);
   expectTensor(s.rateIndependent, ref.at("sigma_rate_independent"), "sigma_I");
   expectTensor(s.unitRate, ref.at("sigma_unit_rate"), "sigma_P");
   expectTensor(s.total, ref.at("stress"), "sigma");

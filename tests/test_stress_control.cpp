@@ -58,7 +58,7 @@ TEST_P(DenseStress, RecomputedShearStressEqualsImposed) {
   for (Real imposed : {1.0, -1.0, 0.25, 0.0}) {
     d.model->setImposedStress(imposed);
     const Evaluation& e = d.model->evaluate(d.y.data());
-    const StressBreakdown s = computeStress(*d.model, e);
+    const StressBreakdown s = computeStress(d.model->view(), e);
     // sigma_xy = sigma_I + gdot sigma_P is a cancellation between terms of size |sigma_I|: round-off
     // is relative to the largest of them, and to the dot-product form the model used for gdot (the
     // explicit stresslets in computeStress must agree with it; with YM instead of YH in the
@@ -69,7 +69,7 @@ TEST_P(DenseStress, RecomputedShearStressEqualsImposed) {
         << "sigma_I " << s.rateIndependent.xy << " gdot " << e.shearRate << " sigma_P " << s.unitRate.xy;
     EXPECT_NEAR(s.rateIndependent.xy, e.rateIndependentStressXY, 1e-12 * scale);
     EXPECT_NEAR(s.unitRate.xy, e.unitRateStressXY, 1e-12 * std::abs(e.unitRateStressXY));
-    EXPECT_NEAR(s.contact.xy, e.contactStressXY, 1e-12 * scale);
+    EXPECT_NEAR(s.contact.xy, e.directStressXY, 1e-12 * scale);
     // sigma_P >= 1: the solvent's viscosity plus the dissipation of the unit-rate flow.
     EXPECT_GE(s.unitRate.xy, 1.0);
     // The per-particle stresses add up to the bulk stress minus the solvent.
@@ -87,7 +87,7 @@ TEST_P(DenseStress, LubricationOnlyViscosityAtLeastSolvent) {
   Dense d = makeDense(GetParam(), false, false);
   d.model->setImposedStress(1.0);
   const Evaluation& e = d.model->evaluate(d.y.data());
-  const StressBreakdown s = computeStress(*d.model, e);
+  const StressBreakdown s = computeStress(d.model->view(), e);
   EXPECT_EQ(e.rateIndependentStressXY, 0.0);
   ASSERT_GT(e.shearRate, 0);
   const Real viscosity = s.total.xy / e.shearRate;
@@ -117,7 +117,7 @@ TEST_P(DenseStress, StressletIsMinusTransposeOfStrainForcing) {
       const PairGeometry& g = e.pairs[k];
       if (!lub.interacts(g)) continue;
       ++pairs;
-      const ResistanceCoefficients& c = d.model->pairCoefficients()[k];
+      const ResistanceCoefficients& c = d.model->view().coefficients[k];
       PairVector v;
       v << V.segment<3>(3 * g.i), V.segment<3>(3 * g.j);
       const PairStresslets S = lub.velocityStresslet(g, c, v);
@@ -160,7 +160,7 @@ TEST(DiluteStress, ShearRateIsImposedStressExactly) {
     for (const PairGeometry& g : e.pairs) EXPECT_GE(g.reducedGap, 0.5);
     EXPECT_EQ(e.shearRate, imposed);
     EXPECT_EQ(e.unitRateStressXY, 1.0);
-    const StressBreakdown s = computeStress(model, e);
+    const StressBreakdown s = computeStress(model.view(), e);
     EXPECT_EQ(s.total.xy, imposed);
     EXPECT_EQ(s.total.xx, 0.0);
     EXPECT_EQ(s.total.yy, 0.0);
@@ -200,7 +200,7 @@ TwoDiscs twoDiscs(const SignCase& c, Real d, Real s = 0, bool friction = false) 
   if (friction) y[t.model->layout().spring(t.model->springSlots().slotOf()[0])] = s;
   t.model->setImposedStress(0);
   t.e = t.model->evaluate(y.data());
-  t.stress = computeStress(*t.model, t.e);
+  t.stress = computeStress(t.model->view(), t.e);
   return t;
 }
 
@@ -234,7 +234,7 @@ TEST_P(ContactStressSigns, CompressedContactStress) {
   if (n.x * n.y > 0.1) {
     EXPECT_LT(s.contact.xy, 0);
   }
-  EXPECT_NEAR(t.e.contactStressXY, s.contact.xy, 1e-12 * w);
+  EXPECT_NEAR(t.e.directStressXY, s.contact.xy, 1e-12 * w);
   // Split between the particles as a_i / (a_i + a_j) and a_j / (a_i + a_j) (no lubrication here).
   EXPECT_NEAR(s.perParticle[0].xy, c.ai / (c.ai + c.aj) * s.contact.xy, 1e-12 * w);
   EXPECT_NEAR(s.perParticle[1].xy, c.aj / (c.ai + c.aj) * s.contact.xy, 1e-12 * w);

@@ -108,7 +108,7 @@ void RunRecorder::writeSnapshot(const Sample& s, const std::string& label) {
   std::size_t c = 0;
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
-    if (g.gap >= 0) continue;
+    if (!NormalContact::inContact(g)) continue;
     // The contact's force on i, as the evaluation summed it (normal contact and spring), along n
     // and t. With effects.contact = off an overlapping pair is a contact of the geometry (it counts
     // for Z and the rattlers) that carries no force.

@@ -16,7 +16,7 @@ ActiveTerms::ActiveTerms(const Scene& scene) {
   if (scene.contact) direct_.push_back(std::make_unique<const NormalContactTerm>(*scene.contact));
   if (scene.friction) {
     if (!scene.contact) throw InputError("friction needs contacts");
-    auto springs = std::make_unique<const TangentialSpringTerm>(*scene.friction, scene.ly, *scene.contact);
+    auto springs = std::make_unique<const TangentialSpringTerm>(*scene.friction, *scene.contact);
     springs_ = springs.get();
     direct_.push_back(std::move(springs));
   }

@@ -4,7 +4,7 @@
 
 namespace shearjam {
 
-void evaluateDirectForces(const ActiveTerms& terms, const std::vector<PairGeometry>& pairs, const SpringView& springs,
+void sumDirectForces(const ActiveTerms& terms, const std::vector<PairGeometry>& pairs, const SpringView& springs,
                           DirectForces& out, Eigen::VectorXd& assembled) {
   out.pair.assign(pairs.size(), PairDirectForce{});
   out.stressletSum.fill(SymTensor2{});

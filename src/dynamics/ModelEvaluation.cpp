@@ -13,8 +13,8 @@ namespace shearjam {
 
 void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   readState(y, e);
-  e.contactForce = Eigen::VectorXd::Zero(3 * state_.layout().particles);
-  evaluateDirectForces(terms_, e.pairs, state_.springView(y), e.direct, e.contactForce);
+  e.directForce = Eigen::VectorXd::Zero(3 * state_.layout().particles);
+  sumDirectForces(terms_, e.pairs, state_.springView(y), e.direct, e.directForce);
   const Real strainStressletXY = addStrainForcing(e);
   solveVelocities(e);
   controlStress(e, strainStressletXY);
@@ -77,13 +77,13 @@ void StressControlledModel::solveVelocities(Evaluation& e) {
   if (terms_.lubrication()) {
     // Both right-hand sides in one solve: each pass over the factor serves the two.
     Eigen::Matrix<Real, Eigen::Dynamic, 2> forcing(unknowns, 2);
-    forcing << e.contactForce, e.strainForcing;
+    forcing << e.directForce, e.strainForcing;
     resistance_.solveInPlace(forcing);
-    e.velocityContact = forcing.col(0);
+    e.velocityDirect = forcing.col(0);
     e.velocityUnitRate = forcing.col(1);
   } else {
-    e.velocityContact = e.contactForce;
-    resistance_.solveInPlace(e.velocityContact);
+    e.velocityDirect = e.directForce;
+    resistance_.solveInPlace(e.velocityDirect);
     e.velocityUnitRate = Eigen::VectorXd::Zero(unknowns);  // no strain forcing without lubrication
   }
 }
@@ -96,11 +96,11 @@ void StressControlledModel::controlStress(Evaluation& e, Real strainStressletXY)
   for (const SymTensor2& W : e.direct.stressletSum) directW += W.xy;
   const Real toStress = stressletToStress(box_.area());
   e.imposedStress = imposedStress_;
-  e.contactStressXY = toStress * directW;
-  e.rateIndependentStressXY = toStress * (directW - e.velocityContact.dot(e.strainForcing));
+  e.directStressXY = toStress * directW;
+  e.rateIndependentStressXY = toStress * (directW - e.velocityDirect.dot(e.strainForcing));
   e.unitRateStressXY = 1 + toStress * (strainStressletXY - e.velocityUnitRate.dot(e.strainForcing));
   e.shearRate = (imposedStress_ - e.rateIndependentStressXY) / e.unitRateStressXY;
-  e.velocity = e.velocityContact + e.shearRate * e.velocityUnitRate;
+  e.velocity = e.velocityDirect + e.shearRate * e.velocityUnitRate;
 }
 
 // The rates of the positions, angles and strain: the non-affine velocity plus the affine flow.

@@ -2,12 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace shearjam {
-
-// Relative step inside the Coulomb cone taken by a sliding contact that sticks again.
-constexpr Real kStickMargin = 1e-3;
 
 Index ModelEvents::count() const {
   return RootIndex::firstSpring + (springRoots() ? 2 * state_.layout().springCapacity : 0);
@@ -19,12 +15,18 @@ std::vector<int> ModelEvents::directions() const {
   return d;
 }
 
-void ModelEvents::evaluate(const Evaluation& e, const Real* y, Real* g) const {
-  // Jammed when both max|V| < v_th and |gdot| < gdot_th: the larger of the two log-ratios falls
-  // through zero (continuous, and log-scaled because both decay exponentially near jamming).
+bool jammed(const Evaluation& e, const RootSettings& s) {
+  return e.maxNonaffineVelocity < s.velocityThreshold && std::abs(e.shearRate) < s.rateThreshold;
+}
+
+Real jamRootValue(const Evaluation& e, const RootSettings& s) {
+  // The larger of the two log-ratios: negative while both are below their thresholds.
   auto logRatio = [](Real v, Real threshold) { return std::log(std::max(v, Real(1e-300)) / threshold); };
-  g[RootIndex::jammed] = std::max(logRatio(e.maxNonaffineVelocity, settings_.velocityThreshold),
-                                  logRatio(std::abs(e.shearRate), settings_.rateThreshold));
+  return std::max(logRatio(e.maxNonaffineVelocity, s.velocityThreshold), logRatio(std::abs(e.shearRate), s.rateThreshold));
+}
+
+void ModelEvents::rootValues(const Evaluation& e, const Real* y, Real* g) const {
+  g[RootIndex::jammed] = jamRootValue(e, settings_);
   g[RootIndex::strainLimit] = std::abs(e.strain - settings_.stageStartStrain) - settings_.maxStageStrain;
   if (!springRoots()) return;
   // Stick/slip switches (model.md §4), two functions per slot. A sticking spring has the slip
@@ -51,8 +53,7 @@ void ModelEvents::evaluate(const Evaluation& e, const Real* y, Real* g) const {
     } else if (NormalContact::inContact(e.pairs[k])) {
       // A sliding spring sticks again when v_t turns inwards faster than the cone moves: the kink
       // of the sliding rule, located here so that Newton never iterates across it.
-      const Real sign = s >= 0 ? 1 : -1;
-      g[RootIndex::firstSpring + 2 * slot + 1] = sign * e.slidingVelocity[k] - e.coneRate[k];
+      g[RootIndex::firstSpring + 2 * slot + 1] = TangentialSpring::outwardExcess(s, e.slidingVelocity[k], e.coneRate[k]);
     }
   }
 }
@@ -83,11 +84,10 @@ bool ModelEvents::applySpringRoots(const std::vector<int>& found, const Evaluati
       pairRates << e.rates.segment<3>(3 * g.i), e.rates.segment<3>(3 * g.j);
       const auto rate = springs_->contactRate(g, mode, y[L.spring(slot)], pairRates, e.shearRate);
       Real& s = y[L.spring(slot)];
-      if (std::abs(rate.slidingVelocity) > rate.coneRate) {
+      if (TangentialSpring::slidesAtOnset(rate.slidingVelocity, rate.coneRate)) {
         state_.setMode(slot, SpringMode::Slide);
         ++slipSwitches_;
-        // The sliding rule takes its direction from the sign of s.
-        s = (rate.slidingVelocity >= 0 ? 1 : -1) * std::numeric_limits<Real>::min();
+        s = TangentialSpring::onsetSlidingSpring(rate.slidingVelocity);
         changed = true;
       } else if (std::abs(s) > springTolerance || g.gap == 0) {
         // A spring left from an earlier contact is dropped. And CVODE cannot go on from a root
@@ -103,10 +103,8 @@ bool ModelEvents::applySpringRoots(const std::vector<int>& found, const Evaluati
       s = springs_->onCone(e.pairs[k], s);
       changed = true;
     } else if (stickFound && mode == SpringMode::Slide) {
-      // Step just inside the cone, so that the sticking spring does not slip again at once
-      // (without this margin contacts chattered between the modes without progress).
       state_.setMode(slot, SpringMode::Stick);
-      y[L.spring(slot)] *= 1 - kStickMargin;
+      y[L.spring(slot)] = TangentialSpring::stuckAgain(y[L.spring(slot)]);
       changed = true;
     }
   }

@@ -4,18 +4,16 @@
 #include <numeric>
 
 #include "shearjam/dynamics/DirectForces.hpp"
-#include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/dynamics/StressScale.hpp"
 
 namespace shearjam {
 
-void NewtonSystem::linearise(const StressControlledModel& model, const Evaluation& e, long patternVersion) {
+void NewtonSystem::linearise(const ModelView& model, const Evaluation& e, long patternVersion) {
   const StateLayout& L = model.layout();
-  const ActiveTerms& terms = model.terms();
+  const ActiveTerms& terms = model.terms;
   particles_ = L.particles;
   springs_ = L.springCapacity;
   n_ = L.size();
-  boxHeight_ = model.box().ly();
   shearRate_ = e.shearRate;
   patternVersion_ = patternVersion;
   const TangentialSpringTerm* springTerm = terms.springs();
@@ -31,8 +29,8 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
     return;
   }
   // d gdot / dy = -(d sigma_I / dy) / sigma_P, sigma_I = (6 pi / A)(W_xy - V_c . R_FE:E_hat).
-  const Real rateByStresslet = -stressletToStress(model.box().area()) / e.unitRateStressXY;
-  const SpringView springView = model.springView(e.state.data());
+  const Real rateByStresslet = -stressletToStress(model.box.area()) / e.unitRateStressXY;
+  const SpringView springView = model.state.springView(e.state.data());
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
     const PairState p = springView.of(g, k);
@@ -49,15 +47,13 @@ void NewtonSystem::linearise(const StressControlledModel& model, const Evaluatio
 
 // What the Newton matrix keeps frozen (NewtonSystem.hpp: dR/dy, d(R_FE)/dy, dsigma_P/dy are
 // neglected): R itself and c = R_FE:E_hat + R u_hat with u_hat = (y_i, 0, -1/2) per particle.
-void NewtonSystem::freezeHydrodynamics(const StressControlledModel& model, const Evaluation& e,
-                                       long patternVersion) {
+void NewtonSystem::freezeHydrodynamics(const ModelView& model, const Evaluation& e, long patternVersion) {
   const StateLayout& L = model.layout();
-  R_ = model.resistance().matrix();
+  R_ = model.resistance.matrix();
   // R's order knows the pair graph only when lubrication puts the pairs into R; without it R is
   // block diagonal, and KLU orders the contact pattern itself.
   if (patternVersion != builtPatternVersion_)
-    klu_.setOrdering(model.terms().lubrication() ? eliminationOrder(model.resistance().ordering())
-                                                 : std::vector<long>{});
+    klu_.setOrdering(model.terms.lubrication() ? eliminationOrder(model.resistance.ordering()) : std::vector<long>{});
   Eigen::VectorXd uhat = Eigen::VectorXd::Zero(3 * particles_);
   for (Index i = 0; i < particles_; ++i) {
     uhat(3 * i) = e.state[L.y(i)];
@@ -72,7 +68,6 @@ NewtonSystem::ContactBlock NewtonSystem::contactBlock(const PairGeometry& g, con
   ContactBlock b;
   b.i = g.i;
   b.j = g.j;
-  b.image = g.image;
   b.ai = g.ai;
   b.aj = g.aj;
   b.slot = slot;
@@ -96,7 +91,7 @@ void NewtonSystem::addRateGradient(const StateLayout& L, const Evaluation& e, co
   gradient_(L.y(g.j)) += dr(1);
   gradient_(L.x(g.i)) -= dr(0);
   gradient_(L.y(g.i)) -= dr(1);
-  gradient_(L.strain()) += -g.image * boxHeight_ * dr(0);
+  gradient_(L.strain()) += g.byStrain.x * dr(0);
   if (b.slot >= 0) {
     const PairVector& dFds = b.J.bySpring;
     const Real dWds = 0.5 * (g.r.x * dFds(1) + g.r.y * dFds(0));
@@ -106,18 +101,18 @@ void NewtonSystem::addRateGradient(const StateLayout& L, const Evaluation& e, co
   }
 }
 
-// An acted-on pair's part of d F / d gamma, through the image shift: dr/dgamma = -m L_y x_hat.
+// An acted-on pair's part of d F / d gamma, through the image shift dr/dgamma (along x).
 void NewtonSystem::addForceByStrain(const PairGeometry& g, const ContactBlock& b) {
-  const Eigen::Vector2d dFi = -g.image * boxHeight_ * b.J.force.col(0);
+  const Eigen::Vector2d dFi = g.byStrain.x * b.J.force.col(0);
   forceByStrain_.segment<2>(3 * g.i) += dFi;
   forceByStrain_.segment<2>(3 * g.j) -= dFi;
-  forceByStrain_(3 * g.i + 2) += -g.image * boxHeight_ * g.ai * b.J.torque(0);
-  forceByStrain_(3 * g.j + 2) += -g.image * boxHeight_ * g.aj * b.J.torque(0);
+  forceByStrain_(3 * g.i + 2) += g.byStrain.x * g.ai * b.J.torque(0);
+  forceByStrain_(3 * g.j + 2) += g.byStrain.x * g.aj * b.J.torque(0);
 }
 
 // The spring row of slot `slot`, owned by listed pair k: out of contact it relaxes; in contact the
 // spring term linearises its rate law at the pair's relative velocity.
-NewtonSystem::SpringRow NewtonSystem::springRow(const TangentialSpringTerm& springs, const StressControlledModel& model,
+NewtonSystem::SpringRow NewtonSystem::springRow(const TangentialSpringTerm& springs, const ModelView& model,
                                                 const Evaluation& e, std::size_t k, Index slot) const {
   const StateLayout& L = model.layout();
   const PairGeometry& g = e.pairs[k];
@@ -128,16 +123,16 @@ NewtonSystem::SpringRow NewtonSystem::springRow(const TangentialSpringTerm& spri
   row.followsVelocity = touching;
   if (!touching) return row;
   // Relative velocity of the pair w = dr/dt.
-  const Real wx = e.rates(L.x(g.j)) - e.rates(L.x(g.i)) - g.image * boxHeight_ * e.shearRate;
-  const Real wy = e.rates(L.y(g.j)) - e.rates(L.y(g.i));
+  const Vec2 w = model.box.separationRate(Vec2{e.rates(L.x(g.i)), e.rates(L.y(g.i))},
+                                            Vec2{e.rates(L.x(g.j)), e.rates(L.y(g.j))}, g.image, e.shearRate);
   TangentialSpringTerm::ContactRate rate;
   rate.slidingVelocity = e.slidingVelocity[k];
   rate.coneRate = e.coneRate[k];
   const TangentialSpringTerm::LinearisedRate lin =
-      springs.linearisedRate(g, model.springMode(slot), e.state[L.spring(slot)], rate, Vec2{wx, wy});
+      springs.linearisedRate(g, model.state.mode(slot), e.state[L.spring(slot)], rate, w);
   row.row = lin.row;
   row.geometric = lin.geometric;
-  row.image = g.image;
+  row.byStrain = g.byStrain.x;
   return row;
 }
 
@@ -178,7 +173,7 @@ void NewtonSystem::emitEntries(Real gamma, Emit&& emit) const {
     for (int a = 0; a < 2; ++a)
       for (int r = 0; r < 3; ++r)
         emit(np + s, cols[a] + r, row.followsVelocity ? -row.row.onParticles(3 * a + r) : 0.0);
-    // -gamma Q, Q = (dP/dr) dy/dt acting through r_ij = x_j - x_i (- m gamma L_y x_hat).
+    // -gamma Q, Q = (dP/dr) dy/dt acting through r_ij = x_j - x_i (+ gamma dr_ij/dgamma).
     for (int q = 0; q < 2; ++q) {
       emit(np + s, cols[1] + q, -gamma * row.geometric(q));
       emit(np + s, cols[0] + q, gamma * row.geometric(q));
@@ -188,7 +183,7 @@ void NewtonSystem::emitEntries(Real gamma, Emit&& emit) const {
   for (Index r = 0; r < np; ++r) emit(r, strainCol, -(gamma * forceByStrain_(r) + c_(r)));
   for (Index s = 0; s < springs_; ++s) {
     const SpringRow& row = springRows_[s];
-    const Real geometric = gamma * row.image * boxHeight_ * row.geometric(0);
+    const Real geometric = -gamma * row.byStrain * row.geometric(0);
     emit(np + s, strainCol, row.followsVelocity ? -row.row.onStrain + geometric : 0.0);
   }
   for (Index col = 0; col < strainCol; ++col) emit(strainCol, col, -gamma * gradient_(col));

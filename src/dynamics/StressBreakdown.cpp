@@ -1,6 +1,5 @@
 #include "shearjam/dynamics/StressBreakdown.hpp"
 
-#include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/dynamics/StressScale.hpp"
 
 namespace shearjam {
@@ -14,11 +13,11 @@ PairVector pairSlice(const Eigen::VectorXd& v, const PairGeometry& g) {
 
 }  // namespace
 
-StressBreakdown computeStress(const StressControlledModel& model, const Evaluation& e) {
+StressBreakdown computeStress(const ModelView& model, const Evaluation& e) {
   StressBreakdown out;
   const std::size_t N = e.position.size();
   out.perParticle.assign(N, SymTensor2{});
-  const Real area = model.box().area();
+  const Real area = model.box.area();
   const Real gdot = e.shearRate;
   SymTensor2 stressletContact, stressletUnit;
   // The direct forces' stresslets W, as the evaluation formed them, source by source; each pair's W
@@ -33,12 +32,12 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
     }
   const SymTensor2& contactSum = e.direct.stressletSum[static_cast<int>(StressSource::Contact)];
   const SymTensor2& nonContactSum = e.direct.stressletSum[static_cast<int>(StressSource::NonContact)];
-  if (const Lubrication* lub = model.terms().lubrication()) {
-    const auto& coefficients = model.pairCoefficients();
+  if (const Lubrication* lub = model.terms.lubrication()) {
+    const auto& coefficients = model.coefficients;
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
       const PairGeometry& g = e.pairs[k];
       if (!lub->interacts(g)) continue;
-      const PairStresslets Sc = lub->velocityStresslet(g, coefficients[k], pairSlice(e.velocityContact, g));
+      const PairStresslets Sc = lub->velocityStresslet(g, coefficients[k], pairSlice(e.velocityDirect, g));
       const PairStresslets Sh = lub->velocityStresslet(g, coefficients[k], pairSlice(e.velocityUnitRate, g));
       const PairStresslets Se = lub->strainStresslet(g, coefficients[k]);
       stressletContact += Sc.onI + Sc.onJ;
@@ -54,7 +53,7 @@ StressBreakdown computeStress(const StressControlledModel& model, const Evaluati
   out.solvent = (2 * gdot) * unitShearRate();
   out.nonContact = inv * nonContactSum;
   out.rateIndependent = inv * (contactSum + stressletContact);
-  if (model.terms().hasSource(StressSource::NonContact)) out.rateIndependent += out.nonContact;
+  if (model.terms.hasSource(StressSource::NonContact)) out.rateIndependent += out.nonContact;
   out.unitRate = inv * stressletUnit + 2.0 * unitShearRate();
   out.total = out.rateIndependent + gdot * out.unitRate;
   return out;

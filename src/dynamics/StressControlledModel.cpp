@@ -97,7 +97,7 @@ void StressControlledModel::rhs(Real, const Real* y, Real* ydot) {
 bool StressControlledModel::newtonSetup(Real, const Real* y, Real gamma, bool jacobianOk) {
   bool fresh = false;
   if (!jacobianOk || !newton_->hasLinearisation() || newton_->patternVersion() != patternVersion_) {
-    newton_->linearise(*this, evaluate(y), patternVersion_);
+    newton_->linearise(view(), evaluate(y), patternVersion_);
     fresh = true;
   }
   newton_->factorize(gamma);
@@ -138,7 +138,7 @@ std::string StressControlledModel::describeComponent(Index i) const {
          (!state_.hasSprings() ? "" : springMode(slot) == SpringMode::Slide ? ", sliding" : ", sticking") + ")";
 }
 
-void StressControlledModel::roots(Real, const Real* y, Real* g) { events_.evaluate(evaluate(y), y, g); }
+void StressControlledModel::roots(Real, const Real* y, Real* g) { events_.rootValues(evaluate(y), y, g); }
 
 bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std::vector<Real>& y, Real rtol) {
   if (numRoots() == RootIndex::firstSpring) return false;

@@ -18,19 +18,21 @@ Real normal(std::mt19937_64& rng) {
   return std::sqrt(-2 * std::log(u)) * std::cos(2 * M_PI * v);
 }
 
-// The repulsion and the smallest gap over the listed pairs (the list reaches far beyond 2 m).
+// The overlap forces and the smallest gap over the listed pairs (the list reaches far beyond 2 m).
 struct Forces {
   std::vector<Vec2> force;
   Real minGap = std::numeric_limits<Real>::infinity();
   Real forceSquared = 0;
 };
 
-class Repulsion {
+// The harmonic overlap force of the discs inflated by the margin m each (unit stiffness): what FIRE
+// relaxes to zero. Not the physical repulsion of physics/Repulsion.hpp.
+class InflatedDiscOverlap {
  public:
-  Repulsion(const LeesEdwardsBox& box, const std::vector<Real>& radius, Real margin)
+  InflatedDiscOverlap(const LeesEdwardsBox& box, const std::vector<Real>& radius, Real margin)
       : box_(box), radius_(radius), margin_(margin), list_(box, radius, 0, 0.4 + 2 * margin) {}
 
-  Forces evaluate(const std::vector<Vec2>& x) {
+  Forces forcesAt(const std::vector<Vec2>& x) {
     if (!built_ || list_.skinUsed(x, 0) > 0.5) {
       list_.build(x, 0);
       built_ = true;
@@ -66,14 +68,14 @@ bool forcesVanish(const Forces& f) { return f.forceSquared < 1e-24 * static_cast
 
 RelaxationResult relaxFire(const LeesEdwardsBox& box, const std::vector<Real>& radius, std::vector<Vec2>& x,
                            Real margin, long maxIterations) {
-  Repulsion repulsion(box, radius, margin);
+  InflatedDiscOverlap overlap(box, radius, margin);
   // FIRE with unit masses and the published parameters (Bitzek et al. 2006, Table/Sec. 2).
   const Real dtMax = 0.5, fInc = 1.1, fDec = 0.5, alphaStart = 0.1, fAlpha = 0.99;
   const int nMin = 5;
   Real dt = 0.05, alpha = alphaStart;
   int sinceNegative = 0;
   std::vector<Vec2> v(x.size());
-  Forces f = repulsion.evaluate(x);
+  Forces f = overlap.forcesAt(x);
   RelaxationResult out;
   for (; out.iterations < maxIterations && f.minGap < margin && !forcesVanish(f); ++out.iterations) {
     Real power = 0, vv = 0;
@@ -98,7 +100,7 @@ RelaxationResult relaxFire(const LeesEdwardsBox& box, const std::vector<Real>& r
       v[i] += dt * f.force[i];
       x[i] += dt * v[i];
     }
-    f = repulsion.evaluate(x);
+    f = overlap.forcesAt(x);
   }
   out.reached = f.minGap >= margin;
   out.minGap = f.minGap;
@@ -107,18 +109,18 @@ RelaxationResult relaxFire(const LeesEdwardsBox& box, const std::vector<Real>& r
 
 RelaxationResult relaxBrownian(const LeesEdwardsBox& box, const std::vector<Real>& radius, std::vector<Vec2>& x,
                                Real margin, long maxIterations, std::mt19937_64& rng) {
-  Repulsion repulsion(box, radius, margin);
+  InflatedDiscOverlap overlap(box, radius, margin);
   // dt below 2 / (largest stiffness eigenvalue ~ 2 z with z ~ 6 neighbours) keeps Euler stable; the
   // thermal step sqrt(2 T0 dt) = 0.004 a starts below the margin and shrinks by 0.1 % a step.
   const Real dt = 0.1, T0 = 1e-4, cooling = 0.999;
   Real T = T0;
-  Forces f = repulsion.evaluate(x);
+  Forces f = overlap.forcesAt(x);
   RelaxationResult out;
   for (; out.iterations < maxIterations && f.minGap < margin && !forcesVanish(f); ++out.iterations) {
     const Real kick = std::sqrt(2 * T * dt);
     for (std::size_t i = 0; i < x.size(); ++i) x[i] += dt * f.force[i] + kick * Vec2{normal(rng), normal(rng)};
     T *= cooling;
-    f = repulsion.evaluate(x);
+    f = overlap.forcesAt(x);
   }
   out.reached = f.minGap >= margin;
   out.minGap = f.minGap;

@@ -13,7 +13,8 @@ SymTensor2 projectedP(Vec2 n, Vec2 v) { return sym(n, v) - dot(n, v) * outer(n);
 
 }  // namespace
 
-Lubrication::Lubrication(LubricationParameters p) : p_(p) {
+Lubrication::Lubrication(LubricationParameters p)
+    : p_(p), shiftedCutoff_(p.cutoff + p.regularisation), inverseShiftedCutoff_(1 / shiftedCutoff_) {
   if (!(p_.regularisation > 0) || !(p_.cutoff > 0))
     throw InputError("lubrication: regularisation and cutoff must be positive");
 }
@@ -21,8 +22,7 @@ Lubrication::Lubrication(LubricationParameters p) : p_(p) {
 GapFunctions Lubrication::gapFunctions(Real reducedGap) const {
   if (reducedGap >= p_.cutoff) return {};
   const Real xp = std::max(reducedGap, Real(0)) + p_.regularisation;
-  const Real xc = p_.cutoff + p_.regularisation;
-  return {1 / xp - 1 / xc, std::log(xc / xp)};
+  return {1 / xp - inverseShiftedCutoff_, std::log(shiftedCutoff_ / xp)};
 }
 
 PairMatrix Lubrication::resistance(const PairGeometry& g, const ResistanceCoefficients& c) const {

@@ -6,7 +6,7 @@
 
 namespace shearjam {
 
-TangentialSpring::TangentialSpring(TangentialSpringParameters p, Real boxHeight) : p_(p), boxHeight_(boxHeight) {
+TangentialSpring::TangentialSpring(TangentialSpringParameters p) : p_(p) {
   if (!(p_.stiffness > 0)) throw InputError("friction: tangential stiffness must be positive");
   if (!(p_.friction > 0)) throw InputError("friction: mu must be positive (mu = 0 means no springs)");
   if (!(p_.relaxationTime > 0)) throw InputError("friction: relaxation time must be positive");
@@ -46,29 +46,31 @@ PairVector TangentialSpring::forceDerivative(const PairGeometry& g) const { retu
 RateRow TangentialSpring::slidingVelocity(const PairGeometry& g) const {
   RateRow row;
   row.onParticles << -g.t.x, -g.t.y, -g.ai, g.t.x, g.t.y, -g.aj;
-  // The image of j moves with U_j - m gdot L_y x_hat.
-  row.onStrain = -g.image * boxHeight_ * g.t.x;
+  // The strain moves the image of j: t . dr_ij/dgamma.
+  row.onStrain = dot(g.t, g.byStrain);
   return row;
-}
-
-RateRow TangentialSpring::coneRate(const PairGeometry& g, Real normalStiffness) const {
-  // F_n = k_n (a_i + a_j - r): dF_n/dt = -k_n n . dr/dt, dr/dt = U_j - U_i - m gdot L_y x_hat.
-  const Real c = -p_.friction * normalStiffness / p_.stiffness;
-  RateRow row;
-  row.onParticles << -c * g.n.x, -c * g.n.y, 0, c * g.n.x, c * g.n.y, 0;
-  row.onStrain = -c * g.image * boxHeight_ * g.n.x;
-  return row;
-}
-
-bool TangentialSpring::coneBranchActive(SpringMode mode, Real s, Real vt, Real coneRate) {
-  if (mode == SpringMode::Stick) return false;
-  const Real sign = s >= 0 ? 1 : -1;
-  return sign * vt > coneRate;
 }
 
 Real TangentialSpring::springRate(SpringMode mode, Real s, Real vt, Real coneRate) {
   if (!coneBranchActive(mode, s, vt, coneRate)) return vt;
   return s >= 0 ? coneRate : -coneRate;
+}
+
+TangentialSpringTerm::TangentialSpringTerm(TangentialSpringParameters p, NormalContactParameters contact)
+    : law_(p),
+      contact_(contact),
+      relaxationRate_(1 / p.relaxationTime),
+      frictionTimesNormalStiffness_(p.friction * contact.stiffness),
+      coneFactor_(-p.friction * contact.stiffness / p.stiffness) {}
+
+RateRow TangentialSpringTerm::coneRate(const PairGeometry& g) const {
+  // F_n = k_n (a_i + a_j - r): dF_n/dt = -k_n n . dr/dt, dr/dt = U_j - U_i - m gdot L_y x_hat.
+  const Real c = coneFactor_;
+  RateRow row;
+  row.onParticles << -c * g.n.x, -c * g.n.y, 0, c * g.n.x, c * g.n.y, 0;
+  // c n . dr_ij/dgamma (along x only).
+  row.onStrain = c * g.byStrain.x * g.n.x;
+  return row;
 }
 
 void TangentialSpringTerm::addJacobian(const PairState& p, PairForceJacobian& J) const {
@@ -87,7 +89,7 @@ TangentialSpringTerm::ContactRate TangentialSpringTerm::contactRate(const PairGe
   r.slidingVelocity = law_.slidingVelocity(g).apply(pairRates, shearRate);
   r.rate = r.slidingVelocity;
   if (finiteFriction()) {
-    r.coneRate = law_.coneRate(g, contact_.stiffness()).apply(pairRates, shearRate);
+    r.coneRate = coneRate(g).apply(pairRates, shearRate);
     r.rate = TangentialSpring::springRate(mode, s, r.slidingVelocity, r.coneRate);
   }
   return r;
@@ -99,11 +101,10 @@ TangentialSpringTerm::LinearisedRate TangentialSpringTerm::linearisedRate(const 
                                                                           const ContactRate& rate, Vec2 w) const {
   const bool cone = finiteFriction() && TangentialSpring::coneBranchActive(mode, s, rate.slidingVelocity, rate.coneRate);
   LinearisedRate out;
-  out.row = cone ? law_.coneRate(g, contact_.stiffness()) : law_.slidingVelocity(g);
+  out.row = cone ? coneRate(g) : law_.slidingVelocity(g);
   const Eigen::RowVector2d tT(g.t.x, g.t.y);
   if (cone) {
-    const Real c = -law_.parameters().friction * contact_.stiffness() / law_.parameters().stiffness;
-    out.geometric = c * (g.t.x * w.x + g.t.y * w.y) / g.distance * tT;
+    out.geometric = coneFactor_ * (g.t.x * w.x + g.t.y * w.y) / g.distance * tT;
   } else {
     out.geometric = -(g.n.x * w.x + g.n.y * w.y) / g.distance * tT;
   }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-#include "shearjam/dynamics/StressControlledModel.hpp"
+#include "shearjam/physics/NormalContact.hpp"
 
 namespace shearjam {
 
-Sample makeSample(const StressControlledModel& model, const Evaluation& e, Real time, int stage, Real stageStrain) {
+Sample makeSample(const ModelView& model, const Evaluation& e, Real time, int stage, Real stageStrain) {
   Sample s;
   s.time = time;
   s.stage = stage;
@@ -14,20 +14,19 @@ Sample makeSample(const StressControlledModel& model, const Evaluation& e, Real 
   s.evaluation = &e;
   s.stress = computeStress(model, e);
   for (const PairGeometry& g : e.pairs) {
-    if (g.gap >= 0) continue;
+    if (!NormalContact::inContact(g)) continue;
     s.contacts.push_back({g.i, g.j});
     s.contactNormals.push_back(g.n);
     s.maxOverlap = std::max(s.maxOverlap, -g.gap);
   }
   s.count = countContacts(static_cast<int>(e.position.size()), s.contacts, kRattlerMinContacts);
-  s.factorizations = model.factorizations();
   return s;
 }
 
-ContactCount contactNumber(const StressControlledModel&, const Evaluation& e) {  // one rattler rule for every model
+ContactCount contactNumber(const Evaluation& e) {
   std::vector<PairIndex> contacts;
   for (const PairGeometry& g : e.pairs)
-    if (g.gap < 0) contacts.push_back({g.i, g.j});
+    if (NormalContact::inContact(g)) contacts.push_back({g.i, g.j});
   return countContacts(static_cast<int>(e.position.size()), contacts, kRattlerMinContacts);
 }
 

@@ -14,7 +14,7 @@ ShearProtocol::ShearProtocol(StressControlledModel& model, integrate::Integrator
 
 Sample ShearProtocol::sampleAt(const Real* y, Real t) {
   const Evaluation& e = model_.evaluate(y);
-  Sample s = makeSample(model_, e, t, position_.stage, e.strain - position_.stageStartStrain);
+  Sample s = makeSample(model_.view(), e, t, position_.stage, e.strain - position_.stageStartStrain);
   s.counters = counters();
   s.factorizations = factorizations();
   return s;
@@ -190,8 +190,7 @@ bool ShearProtocol::handleStepEvents(integrate::Stepper& integrator, const integ
   // of the root, is confirmed over a window before the stage ends (JamConfirmation.hpp).
   if (!ended) {
     const Evaluation& e = model_.evaluate(position_.state.data());
-    const bool jammedNow =
-        e.maxNonaffineVelocity < plan_.velocityThreshold && std::abs(e.shearRate) < plan_.rateThreshold;
+    const bool jammedNow = jammed(e, model_.rootSettings());
     if (position_.jam.observe(plan_.jamConfirmationTime, step.t, jammedNow, candidate || jammedNow) ==
         JamConfirmation::Verdict::Confirmed) {
       r.end = StageEnd::Jammed;
@@ -208,7 +207,7 @@ bool ShearProtocol::handleStepEvents(integrate::Stepper& integrator, const integ
 void ShearProtocol::recordStep(StageResult& r, bool ended) {
   // Z_min needs the contact number after every step; the full sample (stresses) only when it is
   // written out.
-  position_.Zmin = std::min(position_.Zmin, contactNumber(model_, model_.evaluate(position_.state.data())).Z);
+  position_.Zmin = std::min(position_.Zmin, contactNumber(model_.evaluate(position_.state.data())).Z);
   const Real strainNow = position_.state[model_.layout().strain()] - position_.stageStartStrain;
   const bool due = std::abs(strainNow - position_.lastSampleStrain) >= plan_.sampleStrain ||
                    ++position_.stepsSinceSample >= plan_.sampleSteps;

@@ -14,7 +14,7 @@ std::vector<ParameterDecl> zminSamplerParameters() {
 }
 
 CurrentZ currentZOf(StressControlledModel& model, const ShearProtocol& protocol) {
-  return [&model, &protocol] { return contactNumber(model, model.evaluate(protocol.position().state.data())).Z; };
+  return [&model, &protocol] { return contactNumber(model.evaluate(protocol.position().state.data())).Z; };
 }
 
 ZminSampler::ZminSampler(CurrentZ currentZ, Real interval, ZminSamplerPosition from)

@@ -44,7 +44,7 @@ Outcome runHardCase(const std::vector<std::string>& overrides) {
   out.initialOverlap = watch.first;
   out.largestOverlap = watch.largest;
   const Evaluation& e = user.model->evaluate(out.result.finalState.data());
-  const Eigen::VectorXd forcing = e.contactForce + e.shearRate * e.strainForcing;
+  const Eigen::VectorXd forcing = e.directForce + e.shearRate * e.strainForcing;
   const Eigen::VectorXd balance = user.model->resistance().matrix() * e.velocity - forcing;
   out.residual = balance.norm() / std::max(forcing.norm(), 1e-300);
   std::printf("largest overlap %.4g a, force-balance residual %.3g, %ld steps, %ld slip switches\n",

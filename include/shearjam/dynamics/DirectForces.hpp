@@ -42,7 +42,7 @@ struct SpringView {
 };
 
 // The direct forces of every listed pair, and F_c (size 3N) assembled from them source by source.
-void evaluateDirectForces(const ActiveTerms& terms, const std::vector<PairGeometry>& pairs, const SpringView& springs,
+void sumDirectForces(const ActiveTerms& terms, const std::vector<PairGeometry>& pairs, const SpringView& springs,
                           DirectForces& out, Eigen::VectorXd& assembled);
 
 // What the acting terms add to the Newton matrix for pair p.

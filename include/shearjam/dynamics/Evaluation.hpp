@@ -16,15 +16,17 @@ struct Evaluation {
   std::vector<PairGeometry> pairs;  // aligned with the pair list
 
   DirectForces direct;              // per listed pair: the direct terms' force and stresslet (DirectForces.hpp)
-  Eigen::VectorXd contactForce;     // F_c: the direct forces and torques assembled (rate independent)
+  // F_c: the direct forces and torques assembled (rate independent): the contacts and the optional
+  // direct effects (the repulsion, ...).
+  Eigen::VectorXd directForce;
   Eigen::VectorXd strainForcing;    // R_FE : E_hat (unit rate)
-  Eigen::VectorXd velocityContact;  // V_c = R^-1 F_c
+  Eigen::VectorXd velocityDirect;   // V_c = R^-1 F_c
   Eigen::VectorXd velocityUnitRate; // V_h = R^-1 R_FE:E_hat
   Eigen::VectorXd velocity;         // V = V_c + gdot V_h (non-affine velocity, spin)
   Eigen::VectorXd rates;            // dy/dt
 
   Real imposedStress = 0;
-  Real contactStressXY = 0;          // (6 pi / A) sum of W_xy over the direct forces, in sigma0
+  Real directStressXY = 0;           // (6 pi / A) sum of W_xy over the direct forces, in sigma0
   Real rateIndependentStressXY = 0;  // sigma_I
   Real unitRateStressXY = 0;         // sigma_P (>= 1: includes the solvent)
   Real shearRate = 0;                // gdot

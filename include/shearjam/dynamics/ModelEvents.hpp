@@ -21,6 +21,12 @@ struct RootSettings {
   Real maxStageStrain = std::numeric_limits<Real>::quiet_NaN();     // gamma_max of the current stage
 };
 
+// The jam criterion (model.md §6): max_i |V_i| below v_th and |gdot| below gdot_th. The protocol
+// confirms a jam with the predicate; the root function is its continuous form, log-scaled because
+// both decay exponentially near jamming.
+bool jammed(const Evaluation& e, const RootSettings& s);
+Real jamRootValue(const Evaluation& e, const RootSettings& s);
+
 // Indices of the root functions.
 struct RootIndex {
   static constexpr Index jammed = 0;
@@ -34,9 +40,11 @@ class ModelEvents {
   ModelEvents(const TangentialSpringTerm* springs, StateStore& state) : springs_(springs), state_(state) {}
 
   RootSettings& settings() { return settings_; }
+  const RootSettings& settings() const { return settings_; }
   Index count() const;
   std::vector<int> directions() const;
-  void evaluate(const Evaluation& e, const Real* y, Real* g) const;
+  // The root functions g at the state y of evaluation e.
+  void rootValues(const Evaluation& e, const Real* y, Real* g) const;
   // Apply the stick/slip switches of the roots found at the state y of evaluation e; true when a
   // mode changed or y was edited (the caller then restarts from y). A spring left over from an
   // earlier contact that is larger than springTolerance is dropped at onset.

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "shearjam/dynamics/Evaluation.hpp"
+#include "shearjam/dynamics/ModelView.hpp"
 #include "shearjam/dynamics/StateLayout.hpp"
 #include "shearjam/linalg/CscMatrix.hpp"
 #include "shearjam/linalg/KluSolver.hpp"
@@ -26,12 +27,10 @@
 
 namespace shearjam {
 
-class StressControlledModel;
-
 class NewtonSystem {
  public:
   // Linearise the model at evaluation e (the "Jacobian data"; kept until the next call).
-  void linearise(const StressControlledModel& model, const Evaluation& e, long patternVersion);
+  void linearise(const ModelView& model, const Evaluation& e, long patternVersion);
   bool hasLinearisation() const { return linearised_; }
   long patternVersion() const { return patternVersion_; }
   // Build and factorise the Newton matrix for CVODE's gamma.
@@ -50,7 +49,6 @@ class NewtonSystem {
     Index slot = -1;
     PairForceJacobian J;  // the acting terms' derivatives of the pair's direct force
     Real ai = 0, aj = 0;
-    int image = 0;
   };
   struct SpringRow {
     int i = -1, j = -1;
@@ -59,16 +57,16 @@ class NewtonSystem {
     // d(ds/dt)/d(r_ij) at fixed rates: the turning of t (or n) with the pair, times the relative
     // velocity. Cheap and sparse, so kept (it matters while the suspension flows).
     Eigen::RowVector2d geometric = Eigen::RowVector2d::Zero();
-    int image = 0;
+    Real byStrain = 0;  // d r_ij.x_hat / d gamma of the owning pair
   };
   // The steps of linearise.
-  void freezeHydrodynamics(const StressControlledModel& model, const Evaluation& e, long patternVersion);
+  void freezeHydrodynamics(const ModelView& model, const Evaluation& e, long patternVersion);
   static ContactBlock contactBlock(const PairGeometry& g, const PairForceJacobian& J, Index slot);
   void addRateGradient(const StateLayout& L, const Evaluation& e, const PairGeometry& g, const ContactBlock& b,
                        Vec2 force, Real rateByStresslet);
   void addForceByStrain(const PairGeometry& g, const ContactBlock& b);
-  SpringRow springRow(const TangentialSpringTerm& springs, const StressControlledModel& model, const Evaluation& e,
-                      std::size_t k, Index slot) const;
+  SpringRow springRow(const TangentialSpringTerm& springs, const ModelView& model, const Evaluation& e, std::size_t k,
+                      Index slot) const;
 
   template <class Emit>
   void emitEntries(Real gamma, Emit&& emit) const;
@@ -78,7 +76,7 @@ class NewtonSystem {
   bool linearised_ = false;
   long patternVersion_ = -1;
   Index particles_ = 0, springs_ = 0, n_ = 0;
-  Real shearRate_ = 0, relaxationRate_ = 0, boxHeight_ = 0;
+  Real shearRate_ = 0, relaxationRate_ = 0;
   Eigen::SparseMatrix<Real> R_;
   Eigen::VectorXd c_;               // R_FE:E_hat + R u_hat
   Eigen::VectorXd gradient_;        // d gdot / dy, size n

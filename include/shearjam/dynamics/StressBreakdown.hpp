@@ -6,10 +6,9 @@
 
 #include "shearjam/core/SymTensor2.hpp"
 #include "shearjam/dynamics/Evaluation.hpp"
+#include "shearjam/dynamics/ModelView.hpp"
 
 namespace shearjam {
-
-class StressControlledModel;
 
 struct StressBreakdown {
   // Every tensor in sigma0: the particle parts carry stressletToStress(A) = 6 pi / A (StressScale.hpp).
@@ -29,6 +28,6 @@ struct StressBreakdown {
   Real particlePressure(std::size_t i) const { return -0.5 * perParticle[i].trace(); }
 };
 
-StressBreakdown computeStress(const StressControlledModel& model, const Evaluation& e);
+StressBreakdown computeStress(const ModelView& model, const Evaluation& e);
 
 }  // namespace shearjam

@@ -15,6 +15,7 @@
 #include "shearjam/dynamics/ContactPhases.hpp"
 #include "shearjam/dynamics/Evaluation.hpp"
 #include "shearjam/dynamics/ModelEvents.hpp"
+#include "shearjam/dynamics/ModelView.hpp"
 #include "shearjam/dynamics/ResistanceMatrix.hpp"
 #include "shearjam/dynamics/Scene.hpp"
 #include "shearjam/dynamics/StateStore.hpp"
@@ -37,10 +38,14 @@ class StressControlledModel final : public integrate::OdeSystem {
   void setImposedStress(Real sigma) { imposedStress_ = sigma; invalidate(); }
   Real imposedStress() const { return imposedStress_; }
   RootSettings& rootSettings() { return events_.settings(); }
+  const RootSettings& rootSettings() const { return events_.settings(); }
   ToleranceScales& toleranceScales() { return scales_; }
 
   // The evaluation at y (memoised on the last y).
   const Evaluation& evaluate(const Real* y);
+  // What the readers of an evaluation need of the model (the Newton system, the stress breakdown,
+  // the sample): valid while the model lives; R as of the latest evaluation.
+  ModelView view() const { return {box_, terms_, state_, resistance_, coefficients_}; }
 
   // --- OdeSystem
   Index size() const override { return state_.layout().size(); }
@@ -84,7 +89,8 @@ class StressControlledModel final : public integrate::OdeSystem {
   bool needsResize() const { return state_.needsResize(); }
   std::vector<Real> resizeState(const std::vector<Real>& y);
 
-  // --- accessors for the Newton system, the stress breakdown and the analysis
+  // --- accessors for the protocol, the run's files and the tests (the Newton system, the stress
+  // breakdown and the sample read view())
   const Scene& scene() const { return scene_; }
   const ActiveTerms& terms() const { return terms_; }
   const StateLayout& layout() const { return state_.layout(); }
@@ -92,10 +98,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   const NeighbourList& pairList() const { return *pairList_; }
   const SpringSlots& springSlots() const { return state_.slots(); }
   const ResistanceMatrix& resistance() const { return resistance_; }
-  const std::vector<ResistanceCoefficients>& pairCoefficients() const { return coefficients_; }
   SpringMode springMode(Index slot) const { return state_.mode(slot); }
-  // Every listed pair's spring at y, as the direct terms read it.
-  SpringView springView(const Real* y) const { return state_.springView(y); }
   long factorizations() const;
   long pairListBuilds() const { return pairList_->builds(); }
   // Stick-to-slide switches applied so far (finite mu).

@@ -26,6 +26,15 @@ class LeesEdwardsBox {
 
   Separation separation(Vec2 xi, Vec2 xj, Real strain) const;
 
+  // The pair kinematics of the sheared images (model.md §1), the one place that knows L_y's part in
+  // them. The image m of j (Separation::image) sits at x_j - m (gamma L_y, L_y), so at fixed
+  // centres r_ij changes by -m L_y x_hat per unit strain, and its velocity is U_j - m gdot L_y x_hat.
+  Vec2 separationByStrain(int image) const { return {-image * ly_, 0}; }
+  // dr_ij/dt for the centres' velocities u_i, u_j (of the unwrapped centres) and the strain rate.
+  Vec2 separationRate(Vec2 ui, Vec2 uj, int image, Real strainRate) const {
+    return {uj.x - ui.x + separationByStrain(image).x * strainRate, uj.y - ui.y};
+  }
+
   // Position of the primary-cell copy (x in [0, L_x), y in [0, L_y)), for cell lists and output.
   Vec2 wrap(Vec2 x, Real strain) const;
 

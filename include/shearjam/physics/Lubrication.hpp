@@ -53,6 +53,7 @@ class Lubrication final : public PairTerm {
 
  private:
   LubricationParameters p_;
+  Real shiftedCutoff_, inverseShiftedCutoff_;  // xi_c + delta and its inverse, derived once
 };
 
 }  // namespace shearjam

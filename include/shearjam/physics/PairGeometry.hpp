@@ -19,6 +19,7 @@ enum class ContactPhase : std::uint8_t { Open, Engaging, Engaged };
 struct PairGeometry {
   int i = 0, j = 0;
   int image = 0;       // m of Separation: j's image velocity is U_j - m gdot L_y x_hat
+  Vec2 byStrain;       // d r_ij / d gamma at fixed centres, -m L_y x_hat (LeesEdwardsBox::separationByStrain)
   Vec2 r;              // r_ij
   Real distance = 0;   // |r_ij|
   Vec2 n, t;           // r_ij / |r_ij| and z_hat x n
@@ -38,6 +39,7 @@ inline PairGeometry makePairGeometry(const LeesEdwardsBox& box, const std::vecto
   g.j = p.j;
   const Separation s = box.separation(x[p.i], x[p.j], strain);
   g.image = s.image;
+  g.byStrain = box.separationByStrain(s.image);
   g.r = s.r;
   g.distance = norm(s.r);
   g.n = s.r / g.distance;

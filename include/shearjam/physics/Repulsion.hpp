@@ -39,14 +39,14 @@ class Repulsion {
   // pair list stays short; the cut is below any tolerance the integrator is given.
   static constexpr Real kRangeInLengths = 30;
 
-  explicit Repulsion(RepulsionParameters p) : p_(p) {
+  explicit Repulsion(RepulsionParameters p) : p_(p), range_(kRangeInLengths * p.length) {
     if (!(p_.force > 0)) throw InputError("repulsion: force must be positive");
     if (!(p_.length > 0)) throw InputError("repulsion: length must be positive");
   }
 
   const RepulsionParameters& parameters() const { return p_; }
   // The surface gap, in a, below which a pair repels.
-  Real range() const { return kRangeInLengths * p_.length; }
+  Real range() const { return range_; }
   bool acts(const PairGeometry& g) const { return g.gap < range(); }
 
   // F >= 0, the magnitude along -n on i.
@@ -67,6 +67,7 @@ class Repulsion {
 
  private:
   RepulsionParameters p_;
+  Real range_;  // derived once
 };
 
 // The repulsion as a direct term (`[effects] repulsion`): acts over its own range, in and out of

@@ -48,7 +48,7 @@ struct RateRow {
 
 class TangentialSpring {
  public:
-  TangentialSpring(TangentialSpringParameters p, Real boxHeight);
+  explicit TangentialSpring(TangentialSpringParameters p);
 
   const TangentialSpringParameters& parameters() const { return p_; }
   bool finiteFriction() const { return p_.friction < std::numeric_limits<Real>::infinity(); }
@@ -68,19 +68,35 @@ class TangentialSpring {
   PairVector forceDerivative(const PairGeometry& g) const;
 
   // Relative surface velocity of j against i at the contact,
-  // v_t = t.(U_j - U_i) - (a_i omega_i + a_j omega_j), as a map of the state rates.
+  // v_t = t.(dr_ij/dt) - (a_i omega_i + a_j omega_j), as a map of the state rates (dr_ij/dt with
+  // the image term, LeesEdwardsBox::separationRate).
   RateRow slidingVelocity(const PairGeometry& g) const;
-  // (mu / k_t) dF_n/dt for normal stiffness k_n: the rate at which the cone radius mu F_n / k_t moves.
-  RateRow coneRate(const PairGeometry& g, Real normalStiffness) const;
 
-  // The Coulomb rule with a continuous rate (numerics.md "Friction and switches"): sticking,
-  // ds/dt = v_t; sliding, ds/dt = sgn(s) min(sgn(s) v_t, cone rate).
+  // --- the Coulomb rule (model.md §4; numerics.md "Friction and switches"), all of it: the rate law
+  // and the switches that ModelEvents applies at the roots.
+  // The rate with a continuous right-hand side: sticking, ds/dt = v_t; sliding,
+  // ds/dt = sgn(s) min(sgn(s) v_t, cone rate).
   static Real springRate(SpringMode mode, Real s, Real vt, Real coneRate);
-  static bool coneBranchActive(SpringMode mode, Real s, Real vt, Real coneRate);
+  static bool coneBranchActive(SpringMode mode, Real s, Real vt, Real coneRate) {
+    return mode == SpringMode::Slide && outwardExcess(s, vt, coneRate) > 0;
+  }
+  // sgn(s) v_t - cone rate: positive while the surfaces pull a sliding spring outwards faster than
+  // the cone moves (it rides the cone), negative when it would turn inwards: the sliding rule's
+  // kink, a sliding slot's stick function.
+  static Real outwardExcess(Real s, Real vt, Real coneRate) { return (s >= 0 ? 1 : -1) * vt - coneRate; }
+  // At contact onset the cone has zero radius: the contact slides from the start when the surfaces
+  // move tangentially faster than the cone opens.
+  static bool slidesAtOnset(Real vt, Real coneRate) { return std::abs(vt) > coneRate; }
+  // The spring of a contact that forms sliding: on the zero cone, with the sign of v_t (the sliding
+  // rule reads its direction from sgn(s)).
+  static Real onsetSlidingSpring(Real vt) { return (vt >= 0 ? 1 : -1) * std::numeric_limits<Real>::min(); }
+  // A sliding spring that sticks again steps just inside the cone, so that it does not slip again at
+  // once (without this margin contacts chattered between the modes without progress).
+  static Real stuckAgain(Real s) { return s * (1 - kStickMargin); }
+  static constexpr Real kStickMargin = 1e-3;  // relative step inside the cone
 
  private:
   TangentialSpringParameters p_;
-  Real boxHeight_;
 };
 
 // The tangential spring as a direct term (`[effects] friction`, needs the contact) and the law of its
@@ -89,8 +105,7 @@ class TangentialSpring {
 // normal contact's, so the term holds that law too.
 class TangentialSpringTerm final : public DirectPairTerm {
  public:
-  TangentialSpringTerm(TangentialSpringParameters p, Real boxHeight, NormalContactParameters contact)
-      : law_(p, boxHeight), contact_(contact) {}
+  TangentialSpringTerm(TangentialSpringParameters p, NormalContactParameters contact);
   const TangentialSpring& law() const { return law_; }
   const NormalContact& contact() const { return contact_; }
   bool finiteFriction() const { return law_.finiteFriction(); }
@@ -107,7 +122,10 @@ class TangentialSpringTerm final : public DirectPairTerm {
 
   // --- the state rate
   // 1 / tau_r: out of contact ds/dt = -s / tau_r.
-  Real relaxationRate() const { return 1 / law_.parameters().relaxationTime; }
+  Real relaxationRate() const { return relaxationRate_; }
+  // (mu / k_t) dF_n/dt: the rate at which the cone radius mu F_n / k_t moves, as a map of the state
+  // rates (finite mu).
+  RateRow coneRate(const PairGeometry& g) const;
   struct ContactRate {
     Real rate = 0;             // ds/dt
     Real slidingVelocity = 0;  // v_t
@@ -128,7 +146,7 @@ class TangentialSpringTerm final : public DirectPairTerm {
   // --- the switches (model.md §4; numerics.md "Friction and switches")
   // mu k_n d - k_t |s|: positive inside the Coulomb cone, zero on it.
   Real slipMargin(const PairGeometry& g, Real s) const {
-    return law_.parameters().friction * contact_.stiffness() * (-g.gap) - law_.parameters().stiffness * std::abs(s);
+    return frictionTimesNormalStiffness_ * (-g.gap) - law_.parameters().stiffness * std::abs(s);
   }
   // The spring exactly on the cone, |k_t s| = mu F_n, with the sign of `direction`.
   Real onCone(const PairGeometry& g, Real direction) const {
@@ -138,6 +156,9 @@ class TangentialSpringTerm final : public DirectPairTerm {
  private:
   TangentialSpring law_;
   NormalContact contact_;
+  // Derived once from the parameters: 1 / tau_r, mu k_n, and the cone rate's factor
+  // c = -mu k_n / k_t (dF_n/dt = -k_n n . dr/dt).
+  Real relaxationRate_, frictionTimesNormalStiffness_, coneFactor_;
 };
 
 }  // namespace shearjam

@@ -4,6 +4,7 @@
 
 #include "shearjam/analysis/Rattlers.hpp"
 #include "shearjam/dynamics/Evaluation.hpp"
+#include "shearjam/dynamics/ModelView.hpp"
 #include "shearjam/dynamics/StressBreakdown.hpp"
 #include "shearjam/integrate/SolverCounters.hpp"
 
@@ -23,10 +24,10 @@ struct Sample {
   long factorizations = 0;
 };
 
-// Build the observation of an evaluation (contacts, rattlers, stresses).
-class StressControlledModel;
-Sample makeSample(const StressControlledModel& model, const Evaluation& e, Real time, int stage, Real stageStrain);
+// Build the observation of an evaluation (contacts, rattlers, stresses); the caller adds the
+// solver's counters and factorisations, which are the run's, not the model's.
+Sample makeSample(const ModelView& model, const Evaluation& e, Real time, int stage, Real stageStrain);
 // Only the contacts and the rattler-free contact number (cheap: no stresses).
-ContactCount contactNumber(const StressControlledModel& model, const Evaluation& e);
+ContactCount contactNumber(const Evaluation& e);
 
 }  // namespace shearjam
