@@ -134,17 +134,18 @@ TEST(ResistanceCoefficients, ExchangeSymmetryOfPairLaws) {
     PairMatrix P = PairMatrix::Zero();  // swaps (i block) <-> (j block)
     P.block<3, 3>(0, 3).setIdentity();
     P.block<3, 3>(3, 0).setIdentity();
-    const PairMatrix Mg = lub.resistance(g, cg), Mh = lub.resistance(h, ch);
+    const GapFunctions fg = lub.gapFunctions(g.reducedGap), fh = lub.gapFunctions(h.reducedGap);
+    const PairMatrix Mg = lub.resistance(g, cg, fg), Mh = lub.resistance(h, ch, fh);
     // Round-off only: entries are a product of two or three factors each.
     EXPECT_LE((Mg - P * Mh * P).norm(), 1e-13 * Mg.norm()) << "xi=" << xi;
-    const PairVector Fg = lub.strainForcing(g, cg), Fh = lub.strainForcing(h, ch);
+    const PairVector Fg = lub.strainForcing(g, cg, fg), Fh = lub.strainForcing(h, ch, fh);
     EXPECT_LE((Fg - P * Fh).norm(), 1e-13 * Fg.norm()) << "xi=" << xi;
-    const PairStresslets Sg = lub.strainStresslet(g, cg), Sh = lub.strainStresslet(h, ch);
+    const PairStresslets Sg = lub.strainStresslet(g, cg, fg), Sh = lub.strainStresslet(h, ch, fh);
     EXPECT_NEAR(Sg.onI.xy, Sh.onJ.xy, 1e-13 * std::abs(Sg.onI.xy) + 1e-16);
     EXPECT_NEAR(Sg.onJ.xx, Sh.onI.xx, 1e-13 * std::abs(Sg.onJ.xx) + 1e-16);
     PairVector v;
     v << 0.3, -0.7, 0.2, -0.1, 0.5, 0.9;
-    const PairStresslets Vg = lub.velocityStresslet(g, cg, v), Vh = lub.velocityStresslet(h, ch, P * v);
+    const PairStresslets Vg = lub.velocityStresslet(g, cg, fg, v), Vh = lub.velocityStresslet(h, ch, fh, P * v);
     EXPECT_NEAR(Vg.onI.xy, Vh.onJ.xy, 1e-13 * std::abs(Vg.onI.xy) + 1e-16);
     EXPECT_NEAR(Vg.onJ.yy, Vh.onI.yy, 1e-13 * std::abs(Vg.onJ.yy) + 1e-16);
   }

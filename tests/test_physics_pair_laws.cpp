@@ -57,7 +57,7 @@ TEST(PairLaws, LubricationMatrixObeysThirdLawAndTorqueBalance) {
       const PairGeometry g =
           testing::pairWithSeparation((a.ai + a.aj + xi * 0.5 * (a.ai + a.aj)) * n, a.ai, a.aj);
       const ResistanceCoefficients c = ResistanceCoefficients::forRadii(a.ai, a.aj);
-      const PairMatrix M = lub.resistance(g, c);
+      const PairMatrix M = lub.resistance(g, c, lub.gapFunctions(g.reducedGap));
       const std::string what =
           "a=(" + std::to_string(a.ai) + "," + std::to_string(a.aj) + ") xi=" + std::to_string(xi);
       EXPECT_LE((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-14 * M.cwiseAbs().maxCoeff()) << what;
@@ -86,7 +86,8 @@ TEST(PairLaws, StrainForcingObeysThirdLawAndTorqueBalance) {
         const Vec2 n{std::cos(th), std::sin(th)};
         const PairGeometry g =
             testing::pairWithSeparation((a.ai + a.aj + xi * 0.5 * (a.ai + a.aj)) * n, a.ai, a.aj);
-        const PairVector f = lub.strainForcing(g, ResistanceCoefficients::forRadii(a.ai, a.aj));
+        const PairVector f =
+            lub.strainForcing(g, ResistanceCoefficients::forRadii(a.ai, a.aj), lub.gapFunctions(g.reducedGap));
         ASSERT_GT(f.norm(), 0);
         expectBalanced(g, f,
                        "R_FE:E a=(" + std::to_string(a.ai) + "," + std::to_string(a.aj) +

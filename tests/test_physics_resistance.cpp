@@ -74,7 +74,8 @@ TEST_P(DenseResistance, SymmetricPositiveDefiniteAndAssembledFromPairBlocks) {
   for (std::size_t k = 0; k < e.pairs.size(); ++k) {
     const PairGeometry& g = e.pairs[k];
     if (!model.terms().lubrication()->interacts(g)) continue;
-    const PairMatrix m = model.terms().lubrication()->resistance(g, model.view().coefficients[k]);
+    const Lubrication& lub = *model.terms().lubrication();
+    const PairMatrix m = lub.resistance(g, model.view().coefficients[k], lub.gapFunctions(g.reducedGap));
     const int idx[2] = {g.i, g.j};
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) expected.block<3, 3>(3 * idx[a], 3 * idx[b]) += m.block<3, 3>(3 * a, 3 * b);
@@ -141,7 +142,7 @@ TEST(PairLubrication, BlockIsPositiveSemiDefiniteAtEveryGapForEveryPairOfRadii) 
       g.r = {g.n.x * g.distance, g.n.y * g.distance};
       g.gap = gap;
       g.reducedGap = 2 * gap / (ai + aj);
-      const Eigen::Matrix<Real, 6, 6> m = lubrication.resistance(g, c);
+      const Eigen::Matrix<Real, 6, 6> m = lubrication.resistance(g, c, lubrication.gapFunctions(g.reducedGap));
       ASSERT_TRUE(m.allFinite());
       EXPECT_LE((m - m.transpose()).norm(), 1e-12 * m.norm());
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 6, 6>> eig(m);

@@ -120,8 +120,9 @@ TEST_P(DenseStress, StressletIsMinusTransposeOfStrainForcing) {
       const ResistanceCoefficients& c = d.model->view().coefficients[k];
       PairVector v;
       v << V.segment<3>(3 * g.i), V.segment<3>(3 * g.j);
-      const PairStresslets S = lub.velocityStresslet(g, c, v);
-      const PairVector f = lub.strainForcing(g, c);
+      const GapFunctions gf = lub.gapFunctions(g.reducedGap);
+      const PairStresslets S = lub.velocityStresslet(g, c, gf, v);
+      const PairVector f = lub.strainForcing(g, c, gf);
       // E_hat : S = S_xy for E_hat = (x y^T + y x^T) / 2.
       const Real pairLhs = S.onI.xy + S.onJ.xy, pairRhs = -v.dot(f);
       const Real pairScale = v.cwiseAbs().maxCoeff() * f.cwiseAbs().sum() + 1e-300;

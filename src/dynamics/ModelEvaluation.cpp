@@ -1,6 +1,6 @@
-// One evaluation of the stress-controlled model at a state y (model.md §5, in its order): the pair
-// geometry, the rate-independent forces and the unit-rate forcing, both velocity solves, gdot from
-// the imposed stress, then the state rates.
+// One evaluation of the stress-controlled model at a state y (model.md §5, in its order): one pass
+// over the pairs for everything the solve needs (architecture.md, "One pass over the pairs"), both
+// velocity solves, gdot from the imposed stress, then the state rates, the springs' in one pass.
 #include <algorithm>
 #include <cmath>
 
@@ -13,9 +13,7 @@ namespace shearjam {
 
 void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   readState(y, e);
-  e.directForce = Eigen::VectorXd::Zero(3 * state_.layout().particles);
-  sumDirectForces(terms_, e.pairs, state_.springView(y), e.direct, e.directForce);
-  const Real strainStressletXY = addStrainForcing(e);
+  const Real strainStressletXY = passOverPairs(y, e);
   solveVelocities(e);
   controlStress(e, strainStressletXY);
   computeParticleRates(y, e);
@@ -24,7 +22,7 @@ void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
   if (!e.rates.allFinite()) throw RecoverableError("the state rates are not finite");
 }
 
-// The positions, the strain and the listed pairs' geometry at y (the memo key too).
+// The positions and the strain at y (the memo key too).
 void StressControlledModel::readState(const Real* y, Evaluation& e) const {
   const StateLayout& L = state_.layout();
   const Index N = L.particles, n = L.size();
@@ -34,13 +32,6 @@ void StressControlledModel::readState(const Real* y, Evaluation& e) const {
   e.strain = y[L.strain()];
   for (Index i = 0; i < n; ++i)
     if (!std::isfinite(y[i])) throw RecoverableError("state is not finite");
-
-  const auto& pairs = pairList_->pairs();
-  e.pairs.resize(pairs.size());
-  for (std::size_t k = 0; k < pairs.size(); ++k)
-    e.pairs[k] = makePairGeometry(box_, e.position, scene_.radius, pairs[k], e.strain);
-  if (lockPhases_)
-    for (std::size_t k = 0; k < pairs.size(); ++k) e.pairs[k].lockedPhase = phases_.held()[k];
 }
 
 void StressControlledModel::pairGeometryAt(const std::vector<Vec2>& positions, Real strain,
@@ -51,21 +42,47 @@ void StressControlledModel::pairGeometryAt(const std::vector<Vec2>& positions, R
     out[k] = makePairGeometry(box_, positions, scene_.radius, pairs[k], strain);
 }
 
-// Unit-rate strain forcing R_FE:E_hat into e.strainForcing; returns the strain part of the
-// stresslet's xy component.
-Real StressControlledModel::addStrainForcing(Evaluation& e) const {
-  e.strainForcing = Eigen::VectorXd::Zero(3 * state_.layout().particles);
-  Real strainStressletXY = 0;
+// The pass over the listed pairs before the solve, each pair's record once: its geometry (in its
+// held phase while events are located), the lubrication gap functions (one log, two divisions), its
+// block of R, its strain forcing R_FE:E_hat and that forcing's stresslet, and every direct term's
+// force and stresslet, with F_c assembled from them. Returns the strain part of the stresslet's xy
+// component. Each sum runs over the pairs in list order, as when each had its own loop, and F_c
+// source by source (DirectForces.hpp): the sources after the contacts get a sweep of their own.
+Real StressControlledModel::passOverPairs(const Real* y, Evaluation& e) {
+  const Index unknowns = 3 * state_.layout().particles;
+  const auto& list = pairList_->pairs();
   const Lubrication* lubrication = terms_.lubrication();
-  if (!lubrication) return strainStressletXY;
-  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-    const PairGeometry& g = e.pairs[k];
-    if (!lubrication->interacts(g)) continue;
-    const PairVector f = lubrication->strainForcing(g, coefficients_[k]);
-    e.strainForcing.segment<3>(3 * g.i) += f.head<3>();
-    e.strainForcing.segment<3>(3 * g.j) += f.tail<3>();
-    const PairStresslets S = lubrication->strainStresslet(g, coefficients_[k]);
-    strainStressletXY += S.onI.xy + S.onJ.xy;
+  const SpringView springs = state_.springView(y);
+  e.pairs.resize(list.size());
+  e.gapFunctions.assign(lubrication ? list.size() : 0, GapFunctions{});
+  e.direct.pair.resize(list.size());
+  e.direct.stressletSum.fill(SymTensor2{});
+  e.directForce = Eigen::VectorXd::Zero(unknowns);
+  e.strainForcing = Eigen::VectorXd::Zero(unknowns);
+  resistance_.startAssembly();
+  Real strainStressletXY = 0;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    PairGeometry& g = e.pairs[k];
+    g = makePairGeometry(box_, e.position, scene_.radius, list[k], e.strain);
+    if (lockPhases_) g.lockedPhase = phases_.held()[k];
+    if (lubrication && lubrication->interacts(g)) {
+      const ResistanceCoefficients& c = coefficients_[k];
+      const GapFunctions& f = e.gapFunctions[k] = lubrication->gapFunctions(g.reducedGap);
+      resistance_.addPairBlock(k, g.i, g.j, lubrication->resistance(g, c, f));
+      const PairVector forcing = lubrication->strainForcing(g, c, f);
+      e.strainForcing.segment<3>(3 * g.i) += forcing.head<3>();
+      e.strainForcing.segment<3>(3 * g.j) += forcing.tail<3>();
+      const PairStresslets S = lubrication->strainStresslet(g, c, f);
+      strainStressletXY += S.onI.xy + S.onJ.xy;
+    }
+    e.direct.pair[k] = directForceOn(terms_, springs.of(g, k));
+    addDirectForce(g, e.direct.pair[k], StressSource::Contact, e.direct, e.directForce);
+  }
+  for (int s = static_cast<int>(StressSource::Contact) + 1; s < kStressSources; ++s) {
+    const StressSource source = static_cast<StressSource>(s);
+    if (!terms_.hasSource(source)) continue;
+    for (std::size_t k = 0; k < list.size(); ++k)
+      addDirectForce(e.pairs[k], e.direct.pair[k], source, e.direct, e.directForce);
   }
   return strainStressletXY;
 }
@@ -73,7 +90,7 @@ Real StressControlledModel::addStrainForcing(Evaluation& e) const {
 // R once factorised at this configuration: V_c = R^-1 F_c and V_h = R^-1 R_FE:E_hat.
 void StressControlledModel::solveVelocities(Evaluation& e) {
   const Index unknowns = 3 * state_.layout().particles;
-  resistance_.assembleAndFactorize(e.pairs, coefficients_);
+  resistance_.factorize();
   if (terms_.lubrication()) {
     // Both right-hand sides in one solve: each pass over the factor serves the two.
     Eigen::Matrix<Real, Eigen::Dynamic, 2> forcing(unknowns, 2);

@@ -46,8 +46,7 @@ void ResistanceMatrix::setPattern(const std::vector<PairIndex>& pairs) {
   cholesky_.analyzePattern(R_);
 }
 
-void ResistanceMatrix::assembleAndFactorize(const std::vector<PairGeometry>& geometry,
-                                            const std::vector<ResistanceCoefficients>& coefficients) {
+void ResistanceMatrix::startAssembly() {
   Real* v = R_.valuePtr();
   std::fill(v, v + R_.nonZeros(), 0.0);
   // One-body Stokes drag in model units: a_i, a_i, (4/3) a_i^3.
@@ -57,19 +56,18 @@ void ResistanceMatrix::assembleAndFactorize(const std::vector<PairGeometry>& geo
     v[diagonal_[i][4]] += a;
     v[diagonal_[i][8]] += 4.0 / 3.0 * a * a * a;
   }
-  if (lubrication_) {
-    for (std::size_t k = 0; k < geometry.size(); ++k) {
-      const PairGeometry& g = geometry[k];
-      if (!lubrication_->interacts(g)) continue;
-      const PairMatrix m = lubrication_->resistance(g, coefficients[k]);
-      const BlockSlots* target[2][2] = {{&diagonal_[g.i], &offDiagonal_[k][0]},
-                                        {&offDiagonal_[k][1], &diagonal_[g.j]}};
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) v[(*target[a][b])[3 * r + c]] += m(3 * a + r, 3 * b + c);
-    }
-  }
+}
+
+void ResistanceMatrix::addPairBlock(std::size_t k, int i, int j, const PairMatrix& m) {
+  Real* v = R_.valuePtr();
+  const BlockSlots* target[2][2] = {{&diagonal_[i], &offDiagonal_[k][0]}, {&offDiagonal_[k][1], &diagonal_[j]}};
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) v[(*target[a][b])[3 * r + c]] += m(3 * a + r, 3 * b + c);
+}
+
+void ResistanceMatrix::factorize() {
   ++factorizations_;
   if (!cholesky_.factorize(R_))
     throw RecoverableError("resistance matrix is not positive definite (Cholesky failed)");

@@ -37,9 +37,11 @@ StressBreakdown computeStress(const ModelView& model, const Evaluation& e) {
     for (std::size_t k = 0; k < e.pairs.size(); ++k) {
       const PairGeometry& g = e.pairs[k];
       if (!lub->interacts(g)) continue;
-      const PairStresslets Sc = lub->velocityStresslet(g, coefficients[k], pairSlice(e.velocityDirect, g));
-      const PairStresslets Sh = lub->velocityStresslet(g, coefficients[k], pairSlice(e.velocityUnitRate, g));
-      const PairStresslets Se = lub->strainStresslet(g, coefficients[k]);
+      // The gap functions of the evaluation's pass over the pairs.
+      const GapFunctions& f = e.gapFunctions[k];
+      const PairStresslets Sc = lub->velocityStresslet(g, coefficients[k], f, pairSlice(e.velocityDirect, g));
+      const PairStresslets Sh = lub->velocityStresslet(g, coefficients[k], f, pairSlice(e.velocityUnitRate, g));
+      const PairStresslets Se = lub->strainStresslet(g, coefficients[k], f);
       stressletContact += Sc.onI + Sc.onJ;
       stressletUnit += Sh.onI + Sh.onJ + Se.onI + Se.onJ;
       out.perParticle[g.i] += Sc.onI + gdot * (Sh.onI + Se.onI);

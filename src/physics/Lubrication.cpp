@@ -25,8 +25,7 @@ GapFunctions Lubrication::gapFunctions(Real reducedGap) const {
   return {1 / xp - inverseShiftedCutoff_, std::log(shiftedCutoff_ / xp)};
 }
 
-PairMatrix Lubrication::resistance(const PairGeometry& g, const ResistanceCoefficients& c) const {
-  const GapFunctions f = gapFunctions(g.reducedGap);
+PairMatrix Lubrication::resistance(const PairGeometry& g, const ResistanceCoefficients& c, const GapFunctions& f) const {
   const Vec2 n = g.n, t = g.t;
   PairMatrix m;
   for (int a = 0; a < 2; ++a)
@@ -48,8 +47,8 @@ PairMatrix Lubrication::resistance(const PairGeometry& g, const ResistanceCoeffi
   return m;
 }
 
-PairVector Lubrication::strainForcing(const PairGeometry& g, const ResistanceCoefficients& c) const {
-  const GapFunctions f = gapFunctions(g.reducedGap);
+PairVector Lubrication::strainForcing(const PairGeometry& g, const ResistanceCoefficients& c,
+                                      const GapFunctions& f) const {
   const SymTensor2 E = unitShearRate();
   const Vec2 n = g.n, t = g.t, En = E.apply(n);
   const Real nEn = dot(n, En), tEn = dot(t, En);
@@ -68,8 +67,7 @@ PairVector Lubrication::strainForcing(const PairGeometry& g, const ResistanceCoe
 }
 
 PairStresslets Lubrication::velocityStresslet(const PairGeometry& g, const ResistanceCoefficients& c,
-                                              const PairVector& v) const {
-  const GapFunctions f = gapFunctions(g.reducedGap);
+                                              const GapFunctions& f, const PairVector& v) const {
   const Vec2 n = g.n, t = g.t;
   const Vec2 Vi{v(0), v(1)}, Vj{v(3), v(4)};
   const Real wi = v(2), wj = v(5);
@@ -85,8 +83,8 @@ PairStresslets Lubrication::velocityStresslet(const PairGeometry& g, const Resis
   return {S[0], S[1]};
 }
 
-PairStresslets Lubrication::strainStresslet(const PairGeometry& g, const ResistanceCoefficients& c) const {
-  const GapFunctions f = gapFunctions(g.reducedGap);
+PairStresslets Lubrication::strainStresslet(const PairGeometry& g, const ResistanceCoefficients& c,
+                                            const GapFunctions& f) const {
   const SymTensor2 E = unitShearRate();
   const Vec2 n = g.n, En = E.apply(n);
   const Real nEn = dot(n, En);

@@ -1,7 +1,8 @@
 #pragma once
-// The one loop over listed pairs and direct terms (physics/PairTerm.hpp): each pair's direct force
-// and stresslet, computed once per evaluation and read by everything else (the velocity solve's
-// F_c, the stress breakdown, the contacts file, the Newton matrix's rate row).
+// The direct terms on one listed pair (physics/PairTerm.hpp): the pair's direct force and stresslet,
+// computed once per evaluation in the evaluation's pass over the pairs (ModelEvaluation.cpp) and
+// read by everything else (the velocity solve's F_c, the stress breakdown, the contacts file, the
+// Newton matrix's rate row).
 #include <array>
 #include <vector>
 
@@ -14,10 +15,18 @@ namespace shearjam {
 
 class ActiveTerms;
 
+inline std::array<PairVector, kStressSources> zeroPerSource() {
+  std::array<PairVector, kStressSources> zero;
+  zero.fill(PairVector::Zero());
+  return zero;
+}
+
 // The direct force on one listed pair, whole and by stress source.
 struct PairDirectForce {
   PairVector total = PairVector::Zero();  // (F_i, T_i, F_j, T_j), summed over the acting terms in list order
-  std::array<PairVector, kStressSources> bySource{};  // the same, per stress source
+  // The same, per stress source (zeroed explicitly: value-initialising an Eigen vector leaves it
+  // unset, and a record built afresh per pair would start from a stale one).
+  std::array<PairVector, kStressSources> bySource = zeroPerSource();
   std::array<SymTensor2, kStressSources> stresslet{};  // W = sym(r_ij, F_i) of each source's force (model.md §5)
   unsigned sources = 0;  // bit s set when a term of source s acts on the pair
 
@@ -41,9 +50,14 @@ struct SpringView {
   }
 };
 
-// The direct forces of every listed pair, and F_c (size 3N) assembled from them source by source.
-void sumDirectForces(const ActiveTerms& terms, const std::vector<PairGeometry>& pairs, const SpringView& springs,
-                          DirectForces& out, Eigen::VectorXd& assembled);
+// The acting terms' force on pair p, whole, by source and as stresslets, summed in list order.
+PairDirectForce directForceOn(const ActiveTerms& terms, const PairState& p);
+// Add pair record f's part of source s to F_c (size 3N) and to the source's stresslet sum. F_c is
+// summed source by source, each over the pairs in list order, so that the contacts' total is the
+// same with or without other sources listed: the caller adds the contact source in its pass over
+// the pairs and every other source in a sweep of its own after it.
+void addDirectForce(const PairGeometry& g, const PairDirectForce& f, StressSource s, DirectForces& out,
+                    Eigen::VectorXd& assembled);
 
 // What the acting terms add to the Newton matrix for pair p.
 PairForceJacobian directForceJacobian(const ActiveTerms& terms, const PairState& p);

@@ -1,10 +1,12 @@
 #pragma once
-// Everything one evaluation of the stress-controlled model produces at a state y: the pair
-// geometries, the forces, both velocity solves, the shear rate and the state rates.
+// Everything one evaluation of the stress-controlled model produces at a state y: the per-pair
+// records of its pass over the pairs (geometry, gap functions, direct forces), the assembled forces,
+// both velocity solves, the shear rate and the state rates.
 #include <Eigen/Core>
 #include <vector>
 
 #include "shearjam/dynamics/DirectForces.hpp"
+#include "shearjam/physics/Lubrication.hpp"
 #include "shearjam/physics/PairGeometry.hpp"
 
 namespace shearjam {
@@ -13,9 +15,11 @@ struct Evaluation {
   std::vector<Real> state;      // the y this evaluation belongs to (memo key)
   std::vector<Vec2> position;   // unwrapped centres
   Real strain = 0;
-  std::vector<PairGeometry> pairs;  // aligned with the pair list
-
-  DirectForces direct;              // per listed pair: the direct terms' force and stresslet (DirectForces.hpp)
+  // Per listed pair, aligned with the pair list: the geometry, the lubrication gap functions (with
+  // lubrication only; zero for a pair beyond the cutoff) and the direct terms' force and stresslet.
+  std::vector<PairGeometry> pairs;
+  std::vector<GapFunctions> gapFunctions;
+  DirectForces direct;              // (DirectForces.hpp)
   // F_c: the direct forces and torques assembled (rate independent): the contacts and the optional
   // direct effects (the repulsion, ...).
   Eigen::VectorXd directForce;

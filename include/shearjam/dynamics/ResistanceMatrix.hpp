@@ -20,10 +20,13 @@ class ResistanceMatrix {
 
   // New pair list: new pattern, new symbolic analysis.
   void setPattern(const std::vector<PairIndex>& pairs);
-  // Fill R for the geometries of the pairs given to setPattern (same order) and factorise it.
-  // Throws RecoverableError if R is not positive definite.
-  void assembleAndFactorize(const std::vector<PairGeometry>& geometry,
-                            const std::vector<ResistanceCoefficients>& coefficients);
+  // Fill R and factorise it, in three steps so that the pair blocks come from the evaluation's one
+  // pass over the pairs: the one-body drag, then each interacting pair's lubrication block (pair k
+  // of the list given to setPattern, particles i and j), in list order, then the factorisation,
+  // which throws RecoverableError if R is not positive definite.
+  void startAssembly();
+  void addPairBlock(std::size_t k, int i, int j, const PairMatrix& block);
+  void factorize();
   // b <- R^-1 b, B <- R^-1 B (both columns in one pass over the factor).
   void solveInPlace(Eigen::VectorXd& b) const;
   void solveInPlace(Eigen::Matrix<Real, Eigen::Dynamic, 2>& B) const;

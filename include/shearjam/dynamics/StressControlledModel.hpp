@@ -115,7 +115,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   void readState(const Real* y, Evaluation& e) const;
   // The listed pairs' geometry for these centres and strain (phases not locked).
   void pairGeometryAt(const std::vector<Vec2>& positions, Real strain, std::vector<PairGeometry>& pairs) const;
-  Real addStrainForcing(Evaluation& e) const;
+  Real passOverPairs(const Real* y, Evaluation& e);
   void solveVelocities(Evaluation& e);
   void controlStress(Evaluation& e, Real strainStressletXY) const;
   void computeParticleRates(const Real* y, Evaluation& e) const;

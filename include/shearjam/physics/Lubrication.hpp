@@ -39,17 +39,20 @@ class Lubrication final : public PairTerm {
 
   const LubricationParameters& parameters() const { return p_; }
   bool interacts(const PairGeometry& g) const { return g.reducedGap < p_.cutoff; }
+  // The gap functions at a pair's reduced gap (a log and two divisions): computed once per pair and
+  // evaluation and handed to every law below (zero beyond the cutoff).
   GapFunctions gapFunctions(Real reducedGap) const;
 
-  // The pair's 6x6 contribution to R (unknowns u_x, u_y, omega of i then j).
-  PairMatrix resistance(const PairGeometry& g, const ResistanceCoefficients& c) const;
+  // The pair's 6x6 contribution to R (unknowns u_x, u_y, omega of i then j); f: the pair's
+  // gapFunctions.
+  PairMatrix resistance(const PairGeometry& g, const ResistanceCoefficients& c, const GapFunctions& f) const;
   // R_FE : E_hat, the force and torque on i and j at unit shear rate.
-  PairVector strainForcing(const PairGeometry& g, const ResistanceCoefficients& c) const;
+  PairVector strainForcing(const PairGeometry& g, const ResistanceCoefficients& c, const GapFunctions& f) const;
   // Stresslet of non-affine velocities v (V_i, Omega'_i, V_j, Omega'_j), without the strain part.
-  PairStresslets velocityStresslet(const PairGeometry& g, const ResistanceCoefficients& c,
+  PairStresslets velocityStresslet(const PairGeometry& g, const ResistanceCoefficients& c, const GapFunctions& f,
                                    const PairVector& v) const;
   // The strain part (R_SE : E_hat) of the stresslet at unit shear rate.
-  PairStresslets strainStresslet(const PairGeometry& g, const ResistanceCoefficients& c) const;
+  PairStresslets strainStresslet(const PairGeometry& g, const ResistanceCoefficients& c, const GapFunctions& f) const;
 
  private:
   LubricationParameters p_;
