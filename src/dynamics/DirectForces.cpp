@@ -4,9 +4,11 @@
 
 namespace shearjam {
 
-PairDirectForce directForceOn(const ActiveTerms& terms, const PairState& p) {
+void directForceOn(const ActiveTerms& terms, const PairState& p, PairDirectForce& f) {
   const PairGeometry& g = p.geometry;
-  PairDirectForce f;
+  f.total.setZero();
+  for (PairVector& v : f.bySource) v.setZero();
+  f.sources = 0;
   for (const auto& term : terms.direct()) {
     if (!term->acts(g)) continue;
     const int s = static_cast<int>(term->stressSource());
@@ -16,8 +18,7 @@ PairDirectForce directForceOn(const ActiveTerms& terms, const PairState& p) {
     f.sources |= 1u << s;
   }
   for (int s = 0; s < kStressSources; ++s)
-    if (f.sources >> s & 1u) f.stresslet[s] = sym(g.r, Vec2{f.bySource[s](0), f.bySource[s](1)});
-  return f;
+    f.stresslet[s] = f.sources >> s & 1u ? sym(g.r, Vec2{f.bySource[s](0), f.bySource[s](1)}) : SymTensor2{};
 }
 
 void addDirectForce(const PairGeometry& g, const PairDirectForce& f, StressSource source, DirectForces& out,

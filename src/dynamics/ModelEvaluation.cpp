@@ -75,7 +75,7 @@ Real StressControlledModel::passOverPairs(const Real* y, Evaluation& e) {
       const PairStresslets S = lubrication->strainStresslet(g, c, f);
       strainStressletXY += S.onI.xy + S.onJ.xy;
     }
-    e.direct.pair[k] = directForceOn(terms_, springs.of(g, k));
+    directForceOn(terms_, springs.of(g, k), e.direct.pair[k]);
     addDirectForce(g, e.direct.pair[k], StressSource::Contact, e.direct, e.directForce);
   }
   for (int s = static_cast<int>(StressSource::Contact) + 1; s < kStressSources; ++s) {

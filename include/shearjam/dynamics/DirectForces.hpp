@@ -50,8 +50,9 @@ struct SpringView {
   }
 };
 
-// The acting terms' force on pair p, whole, by source and as stresslets, summed in list order.
-PairDirectForce directForceOn(const ActiveTerms& terms, const PairState& p);
+// The acting terms' force on pair p, whole, by source and as stresslets, summed in list order,
+// written over f (the pair's record, in place).
+void directForceOn(const ActiveTerms& terms, const PairState& p, PairDirectForce& f);
 // Add pair record f's part of source s to F_c (size 3N) and to the source's stresslet sum. F_c is
 // summed source by source, each over the pairs in list order, so that the contacts' total is the
 // same with or without other sources listed: the caller adds the contact source in its pass over
