@@ -29,7 +29,8 @@ class LeesEdwardsBox {
   // The pair kinematics of the sheared images (model.md §1), the one place that knows L_y's part in
   // them. The image m of j (Separation::image) sits at x_j - m (gamma L_y, L_y), so at fixed
   // centres r_ij changes by -m L_y x_hat per unit strain, and its velocity is U_j - m gdot L_y x_hat.
-  Vec2 separationByStrain(int image) const { return {-image * ly_, 0}; }
+  // (negated as a real: an image number of a corrupt or fuzzed start may be INT_MIN)
+  Vec2 separationByStrain(int image) const { return {-static_cast<Real>(image) * ly_, 0}; }
   // dr_ij/dt for the centres' velocities u_i, u_j (of the unwrapped centres) and the strain rate.
   Vec2 separationRate(Vec2 ui, Vec2 uj, int image, Real strainRate) const {
     return {uj.x - ui.x + separationByStrain(image).x * strainRate, uj.y - ui.y};
