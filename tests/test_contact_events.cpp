@@ -107,7 +107,9 @@ TEST(LocatedContactEvents, OpeningWithALoadedSpringIsLocatedAndTheSpringThenRela
   // Out of contact it relaxes as ds/dt = -s / tau_r (tau_r = 1e-3): model.md §4's "dropped".
   const Real tau = 1e-3;
   while (cvode.time() < tOpen + 5 * tau) cvode.step(tOpen + 5 * tau);
-  EXPECT_NEAR(cvode.state()[s], sOpen * std::exp(-5), 1e-3 * std::abs(sOpen));
+  // To within twice the spring's absolute tolerance rtol * a (0.2 % of the 0.9e-3 it relaxed by):
+  // the exponential is integrated, not put in.
+  EXPECT_NEAR(cvode.state()[s], sOpen * std::exp(-5), 2 * rtol);
   EXPECT_EQ(cvode.counters().nonlinear_failures, 0);
 }
 

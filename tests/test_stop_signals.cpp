@@ -17,9 +17,9 @@ namespace {
 
 using namespace shearjam::testing;
 
-// 16 discs, one stage: about 500 steps, checkpoints every 100.
+// 32 discs, one stage: 361 steps, checkpoints every 100.
 const std::string kCase =
-    "--quiet --set system.particles=16 --set system.area_fraction=0.76 --set output.checkpoint_steps=100 "
+    "--quiet --set system.particles=32 --set system.area_fraction=0.76 --set output.checkpoint_steps=100 "
     "--set protocol.stage=1";
 
 std::string resultsOf(const fs::path& dir) {

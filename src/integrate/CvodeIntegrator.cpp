@@ -66,6 +66,9 @@ struct CvodeIntegrator::Impl {
   // The bound shrank since the last step: the step CVODE has already planned may exceed it.
   bool boundTightened = false;
   long stalledSteps = 0;  // consecutive steps that left t unchanged (h below roundoff)
+  // The last callback failure of the steps since t last advanced: a stall's cause is often a
+  // failure several step() calls back (each call clears the callbacks' own record).
+  std::string failureWhileStalled;
   // The last state returned (at t): what a failed root evaluation goes back to. CVODE has already
   // advanced its history when it evaluates the roots at a step's end, so it cannot retry itself.
   std::vector<Real> lastReturned;
@@ -134,6 +137,7 @@ struct CvodeIntegrator::Impl {
     check(CVodeSetDeltaGammaMaxLSetup(mem, settings.deltaGammaMaxSetup), "CVodeSetDeltaGammaMaxLSetup");
     check(CVodeSetLSetupFrequency(mem, settings.setupFrequency), "CVodeSetLSetupFrequency");
     check(CVodeSetEtaConvFail(mem, settings.stepRatioAfterNewtonFailure), "CVodeSetEtaConvFail");
+    check(CVodeSetNonlinConvCoef(mem, settings.newtonConvergence), "CVodeSetNonlinConvCoef");
     // The linear system function must come after the solver: CVodeSetLinearSolver resets it.
     check(CVodeSetLinearSolver(mem, linearSolver.get(), placeholder.get()), "CVodeSetLinearSolver");
     check(CVodeSetLinSysFn(mem, detail::linearSystemCallback), "CVodeSetLinSysFn");
@@ -198,6 +202,8 @@ struct CvodeIntegrator::Impl {
     CVodeGetCurrentTime(cvode.get(), &tnAfter);
     if (stepsAfter == stepsBefore) return false;  // a root or stop inside the last step
     stalledSteps = tnAfter == tnBefore ? stalledSteps + 1 : 0;
+    if (!callbacks.callbackFailure.empty()) failureWhileStalled = callbacks.callbackFailure;
+    if (tnAfter != tnBefore) failureWhileStalled.clear();
     if (stalledSteps < kMaxStalledSteps) return true;
     Real hLast = 0;
     CVodeGetLastStep(cvode.get(), &hLast);
@@ -205,7 +211,7 @@ struct CvodeIntegrator::Impl {
     text.precision(17);
     text << "CVODE stalled at t = " << tnAfter << ": " << stalledSteps
          << " steps in a row did not advance time (last step size " << hLast << ")";
-    if (!callbacks.callbackFailure.empty()) text << "; last failure: " << callbacks.callbackFailure;
+    if (!failureWhileStalled.empty()) text << "; last failure: " << failureWhileStalled;
     stalledSteps = 0;
     throw NumericalError(text.str());
   }

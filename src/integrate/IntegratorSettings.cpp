@@ -23,6 +23,11 @@ std::vector<ParameterDecl> integratorParameters() {
                           "matrix's approximations (small systems only: at most 4000 unknowns)"),
           integerParameter("integrator", "max_nonlinear_iterations", "6", 1, 50,
                            "Newton iterations per step before a failure"),
+          realParameter("integrator", "newton_convergence", "", "0.01", 1e-4, 1,
+                        "bdf: Newton stops when its correction is below this fraction of the local error "
+                        "tolerance (CVODE's nonlinear convergence coefficient, its default 0.1). At 0.1 a "
+                        "mu = inf state on a kink can pass with Newton cycling between two sides while the "
+                        "shear rate it samples would move the strain a whole step (docs/performance.md)"),
           realParameter("integrator", "delta_gamma_setup", "", "0.3", 0.01, 10,
                         "relative change of h*beta_0 that triggers a Newton-matrix refactorisation"),
           realParameter("integrator", "step_ratio_after_newton_failure", "", "0.25", 0.05, 0.95,

@@ -123,6 +123,31 @@ TEST(Stability, ReversalFromAJammedState) {
   expectBounded(o, 0.03);
 }
 
+// A jammed start whose reversed stage comes to rest on a kink of the mu = inf laws (N = 250,
+// phi = 0.84, k_n = 500, from the contact stiffness study). At CVODE's Newton coefficient 0.1 the
+// stage stood still for its whole 1e7 t0 (1060 steps of 1.1e4 t0, order 1): Newton cycled between
+// the two sides of the kink with corrections below the test (0.08 of the tolerance in x of one
+// particle) while every sampled state's shear rate (-5.9e-8, above the 1e-8 threshold) would have
+// moved the strain by 6e-4 per step; it moved by 4e-10. Where the state solves its steps the
+// stage jams within a few hundred t0.
+TEST(Stability, AReversedStageOnAKinkJamsInsteadOfStandingStill) {
+  const std::vector<std::string> start = {"system.particles=250", "system.area_fraction=0.84", "system.seed=7",
+                                          "contact.normal_stiffness=500", "friction.engagement_overlap=6e-5"};
+  const Outcome o = runHardCase(start);
+  ASSERT_EQ(o.result.stages.size(), 3u);
+  for (const StageResult& s : o.result.stages) {
+    EXPECT_NE(s.end, StageEnd::TimeLimit);
+    EXPECT_LT(s.duration, 1e4);  // measured 60, 603 and 192 t0 (at 0.1: 1.7e5, the time limit, 5.8e5)
+  }
+  EXPECT_TRUE(o.result.stages[1].jammed());
+  expectBounded(o, 0.03);
+  // The claim is the coefficient's: at CVODE's default the same start stands still, already in its
+  // first stage (1.7e5 t0 before its jam is confirmed, against 60 t0 above).
+  std::vector<std::string> loose = start;
+  for (const char* o : {"integrator.newton_convergence=0.1", "protocol.stage=1"}) loose.push_back(o);
+  EXPECT_GT(runHardCase(loose).result.stages[0].duration, 1e4);
+}
+
 TEST(Stability, ManyStickSlipSwitchesMuPointOne) {
   const Outcome o = runHardCase({"system.area_fraction=0.82", "effects.friction=0.1", "protocol.stage=1",
                                  "protocol.max_strain=0.05"});
