@@ -17,9 +17,9 @@ namespace {
 
 using namespace shearjam::testing;
 
-// 32 discs, one stage: 361 steps, checkpoints every 100.
+// 32 discs, one stage: 361 steps, checkpoints every 50 (a stop at the first leaves 311 steps to run).
 const std::string kCase =
-    "--quiet --set system.particles=32 --set system.area_fraction=0.76 --set output.checkpoint_steps=100 "
+    "--quiet --set system.particles=32 --set system.area_fraction=0.76 --set output.checkpoint_steps=50 "
     "--set protocol.stage=1";
 
 std::string resultsOf(const fs::path& dir) {
@@ -78,7 +78,7 @@ TEST_F(Cli, TwoSigtermsAMillisecondApartAreOneGracefulStop) {
   const pid_t pid = start("run " + kCase + " --out twice");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline &&
-         readFile(path("twice") / "checkpoint.json").find("\"steps\":100") == std::string::npos)
+         readFile(path("twice") / "checkpoint.json").find("\"steps\":50") == std::string::npos)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   ::kill(pid, SIGTERM);
   ::usleep(1000);
