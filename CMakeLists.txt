@@ -106,6 +106,9 @@ file(GLOB SHEARJAM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cp
 add_executable(shearjam_tests ${SHEARJAM_TEST_SOURCES})
 target_link_libraries(shearjam_tests PRIVATE shearjam_all GTest::gtest GTest::gtest_main)
 add_dependencies(shearjam_tests shearjam)
+# The tests' own code needs no -O3 (the layers they drive keep it): -O1 compiles the largest test
+# file in 20 s against 32 s, and CI builds every test twice (Release and the sanitizers).
+target_compile_options(shearjam_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 target_compile_definitions(shearjam_tests PRIVATE
   SHEARJAM_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/tests/data"
   SHEARJAM_BINARY="$<TARGET_FILE_DIR:shearjam_tests>/shearjam")
@@ -116,6 +119,7 @@ gtest_discover_tests(shearjam_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 file(GLOB SHEARJAM_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/stability/*.cpp)
 add_executable(shearjam_stability_tests ${SHEARJAM_STABILITY_SOURCES})
 target_link_libraries(shearjam_stability_tests PRIVATE shearjam_all GTest::gtest GTest::gtest_main)
+target_compile_options(shearjam_stability_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 gtest_discover_tests(shearjam_stability_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS stability)
 
 # The paper's figures from a real run and sweep (Debian's python3-matplotlib, scripts/install-deps.sh).
