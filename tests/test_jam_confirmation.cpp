@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "UserCaseRun.hpp"
 #include "shearjam/protocol/JamConfirmation.hpp"
+#include "shearjam/run/ResultJson.hpp"
 
 namespace shearjam {
 namespace {
@@ -71,6 +73,22 @@ TEST(JamConfirmation, NeedsSeveralStepsEvenWhenOneStepCoversTheWindow) {
 TEST(JamConfirmation, ZeroWindowConfirmsAtOnce) {
   JamConfirmation c;
   EXPECT_EQ(c.observe(0, 1, true, true), JamConfirmation::Verdict::Confirmed);
+}
+
+// A real stage: its time to jam is that of the located jam, at least the window (1 t0) before the
+// confirmation that ends the stage; a stage that ends unjammed has none.
+TEST(JamConfirmation, AJammedStageReportsTheTimeOfItsJamNotOfItsConfirmation) {
+  testing::UserCaseRun jams({"system.area_fraction=0.80", "protocol.stage=1"});
+  const StageResult s = jams.run().stages.at(0);
+  ASSERT_TRUE(s.jammed());
+  ASSERT_TRUE(s.timeToJam.has_value());
+  EXPECT_GT(*s.timeToJam, 0);
+  EXPECT_LE(*s.timeToJam + 1.0, s.duration);
+  EXPECT_EQ(app::stageResultFromJson(app::stageResultJson(s)).timeToJam, s.timeToJam);  // summary.json, checkpoints
+  testing::UserCaseRun flows({"system.area_fraction=0.80", "protocol.stage=1", "protocol.max_strain=0.005"});
+  const StageResult f = flows.run().stages.at(0);
+  ASSERT_EQ(f.end, StageEnd::StrainLimit);
+  EXPECT_FALSE(f.timeToJam.has_value());
 }
 
 }  // namespace

@@ -38,9 +38,14 @@ std::vector<std::vector<std::string>> readTable(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(readFile(p));
   for (std::string line; std::getline(in, line);) {
+    // Every tab separates two cells, a trailing one too (an empty last column).
     std::vector<std::string> cells;
-    std::istringstream l(line);
-    for (std::string c; std::getline(l, c, '\t');) cells.push_back(c);
+    for (std::size_t start = 0;;) {
+      const std::size_t tab = line.find('\t', start);
+      cells.push_back(line.substr(start, tab == std::string::npos ? std::string::npos : tab - start));
+      if (tab == std::string::npos) break;
+      start = tab + 1;
+    }
     rows.push_back(cells);
   }
   return rows;

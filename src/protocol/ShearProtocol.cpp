@@ -194,6 +194,7 @@ bool ShearProtocol::handleStepEvents(integrate::Stepper& integrator, const integ
     if (position_.jam.observe(plan_.jamConfirmationTime, step.t, jammedNow, candidate || jammedNow) ==
         JamConfirmation::Verdict::Confirmed) {
       r.end = StageEnd::Jammed;
+      r.timeToJam = position_.jam.start - position_.stageStartTime;
       ended = true;
     }
   }

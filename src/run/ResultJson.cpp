@@ -28,6 +28,7 @@ io::Json stageResultJson(const StageResult& r) {
   s["strain"] = r.strain;
   s["time"] = r.time;
   s["duration"] = r.duration;
+  if (r.timeToJam) s["time_to_jam"] = *r.timeToJam;
   s["Z"] = r.Z;
   s["Z_min_every_step"] = r.Zmin;  // "Z_min" itself is the fixed-strain-interval one (addZminSamples)
   s["sigma_xy_over_P"] = r.sigmaXYoverP;
@@ -46,6 +47,7 @@ StageResult stageResultFromJson(const io::Json& s) {
   r.strain = s.at("strain").get<double>();
   r.time = s.at("time").get<double>();
   r.duration = s.at("duration").get<double>();
+  if (s.contains("time_to_jam")) r.timeToJam = s.at("time_to_jam").get<double>();
   r.Z = s.at("Z").get<double>();
   r.Zmin = s.at("Z_min_every_step").get<double>();
   r.sigmaXYoverP = s.at("sigma_xy_over_P").get<double>();

@@ -18,7 +18,7 @@ const char* const kStageColumns[] = {"stress", "jammed", "end", "strain", "time"
                                      "sigma_xy_over_P", "rattlers", "max_overlap", "steps", "Z_time_average",
                                      "sigma_xy_over_P_time_average", "shear_rate_time_average", "Z_min_sampled",
                                      "stressed_particles", "stressed_contacts", "at_rest", "Z_min_every_step",
-                                     "Z_min_strain_interval", "Z_min_samples", "orientation_histogram"};
+                                     "Z_min_strain_interval", "Z_min_samples", "orientation_histogram", "time_to_jam"};
 
 // One stage member as a table cell; absent and null members are empty.
 std::string cell(const io::Json& stage, const char* key) {

@@ -26,6 +26,10 @@ struct StageResult {
   Real strain = 0;    // accumulated in this stage (signed)
   Real time = 0;      // at the end of the stage
   Real duration = 0;  // of the stage
+  // A jammed stage: from its start to the jam that was confirmed (where both thresholds first held).
+  // The stage itself ends at the confirmation, at least three steps later, and at rest those steps
+  // grow to 1e6 t0, so duration overstates the time to jam (measured: 9.5e5 t0 against 5.1e4).
+  std::optional<Real> timeToJam;
   Real Z = 0;         // non-rattler contact number at the end
   Real Zmin = 0;      // its minimum during the stage
   Real sigmaXYoverP = 0;
