@@ -84,7 +84,8 @@ struct IntegratorSettings {
   int maxErrorTestFailures = 20;
   // Newton's convergence test: the weighted correction below this (CVODE's nonlinear convergence
   // coefficient). Newton's corrections are tiny where the contacts are stiff, so at CVODE's 0.1 an
-  // iteration that cycles across a kink could pass as converged (docs/performance.md, "Newton").
+  // iteration that cycles across a kink could pass as converged (docs/performance.md, "Newton's
+  // convergence test").
   Real newtonConvergence = integratorDefault("newton_convergence");
   // Relative change of gamma = h * beta_0 beyond which CVODE refactorises the Newton matrix
   // (CVODE's default 0.3). Between refactorisations CVODE rescales the correction by the gamma
