@@ -3,6 +3,7 @@
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
+#include <sunnonlinsol/sunnonlinsol_newton.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "CvodeCallbacks.hpp"
+#include "NewtonCycleTest.hpp"
 #include "OdeLinearSolver.hpp"
 #include "SundialsHandles.hpp"
 #include "shearjam/core/Errors.hpp"
@@ -42,6 +44,8 @@ struct CvodeIntegrator::Impl {
   Impl(OdeSystem& system, IntegratorSettings s) : ode(system), settings(s) {
     callbacks.ode = &ode;
     callbacks.rtol = settings.rtol;
+    cycleTest.maxRate = settings.newtonMaxRate;
+    cycleTest.roundoff = 100 * std::numeric_limits<Real>::epsilon() / settings.rtol;
     linearSolver.reset(detail::makeOdeLinearSolver(sundials.get(), &callbacks));
     placeholder.reset(detail::makePlaceholderMatrix(sundials.get(), &callbacks));
   }
@@ -55,6 +59,8 @@ struct CvodeIntegrator::Impl {
   detail::LinearSolverHandle linearSolver;
   detail::MatrixHandle placeholder;
   detail::NVectorHandle y, scratch;
+  detail::NewtonCycleTest cycleTest;
+  detail::NonlinearSolverHandle newton;  // CVODE does not own it: freed after the memory
   detail::CvodeMemoryHandle cvode;
 
   Index n = 0;
@@ -131,6 +137,12 @@ struct CvodeIntegrator::Impl {
           "CVodeSetMaxNumSteps");
     check(CVodeSetInitStep(mem, settings.initialStep), "CVodeSetInitStep");
     check(CVodeSetMinStep(mem, settings.minStep), "CVodeSetMinStep");
+    // Our own Newton solver, so that its convergence test can be extended (NewtonCycleTest.hpp);
+    // attaching it resets the iteration limit, set below.
+    newton.reset(SUNNonlinSol_Newton(y.get(), sundials.get()));
+    if (!newton) throw NumericalError("SUNNonlinSol_Newton failed (out of memory)");
+    check(CVodeSetNonlinearSolver(mem, newton.get()), "CVodeSetNonlinearSolver");
+    detail::installNewtonCycleTest(newton.get(), cycleTest);
     check(CVodeSetMaxNonlinIters(mem, settings.maxNonlinearIterations), "CVodeSetMaxNonlinIters");
     check(CVodeSetMaxConvFails(mem, settings.maxConvergenceFailures), "CVodeSetMaxConvFails");
     check(CVodeSetMaxErrTestFails(mem, settings.maxErrorTestFailures), "CVodeSetMaxErrTestFails");
@@ -442,6 +454,7 @@ SolverCounters CvodeIntegrator::counters() const {
   total.linear_solves = m.callbacks.linearSolves;
   total.restarts = m.restarts;
   total.located_events = m.locatedEvents;
+  total.newton_cycles = m.cycleTest.rejections;
   return total;
 }
 

@@ -28,6 +28,12 @@ std::vector<ParameterDecl> integratorParameters() {
                         "tolerance (CVODE's nonlinear convergence coefficient, its default 0.1). At 0.1 a "
                         "mu = inf state on a kink can pass with Newton cycling between two sides while the "
                         "shear rate it samples would move the strain a whole step (docs/performance.md)"),
+          realParameter("integrator", "newton_max_rate", "", "0", 0, 10,
+                        "bdf: an iteration that passes Newton's convergence test fails instead when its "
+                        "correction shrank by less than this factor since the previous iteration (it cycles "
+                        "across a kink of the contact laws); 0 keeps CVODE's test alone. 0.5 removed two "
+                        "stalls at k_n = 500 for 8-14 % more steps per event, but not every stall "
+                        "(docs/performance.md, \"Newton's convergence test\")"),
           realParameter("integrator", "delta_gamma_setup", "", "0.3", 0.01, 10,
                         "relative change of h*beta_0 that triggers a Newton-matrix refactorisation"),
           realParameter("integrator", "step_ratio_after_newton_failure", "", "0.25", 0.05, 0.95,

@@ -5,6 +5,7 @@
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
+#include <sundials/sundials_nonlinearsolver.h>
 
 #include <memory>
 #include <type_traits>
@@ -31,6 +32,12 @@ struct MatrixDeleter {
   void operator()(SUNMatrix m) const noexcept { SUNMatDestroy(m); }
 };
 using MatrixHandle = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+
+struct NonlinearSolverDeleter {
+  void operator()(SUNNonlinearSolver s) const noexcept { SUNNonlinSolFree(s); }
+};
+using NonlinearSolverHandle =
+    std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
 
 // SUNContext must outlive every object created with it: declare it before them.
 class ContextHandle {

@@ -1,5 +1,9 @@
 #include "shearjam/run/ResultJson.hpp"
 
+#include <algorithm>
+#include <iterator>
+#include <string_view>
+
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/protocol/StageOutcome.hpp"
 
@@ -86,13 +90,21 @@ constexpr CounterField kCounterFields[] = {
     {"restarts", &integrate::SolverCounters::restarts},
     {"jacobian_evals", &integrate::SolverCounters::jacobian_evals},
     {"located_events", &integrate::SolverCounters::located_events},
+    {"newton_cycles", &integrate::SolverCounters::newton_cycles},
 };
+// Counted since a later version: a checkpoint or summary from before reads 0.
+constexpr const char* kLaterCounters[] = {"newton_cycles"};
 
 }  // namespace
 
 integrate::SolverCounters countersFromJson(const io::Json& s) {
   integrate::SolverCounters c;
-  for (const CounterField& f : kCounterFields) c.*f.member = s.at(f.key).get<long>();
+  for (const CounterField& f : kCounterFields) {
+    const bool later = std::find(std::begin(kLaterCounters), std::end(kLaterCounters),
+                                 std::string_view(f.key)) != std::end(kLaterCounters);
+    if (later && !s.contains(f.key)) continue;
+    c.*f.member = s.at(f.key).get<long>();
+  }
   return c;
 }
 

@@ -48,6 +48,7 @@ RunSetup setupFromCase(const io::Case& c) {
   s.integrator.newtonMatrix = integrate::newtonMatrixNamed(c.string("integrator", "newton_matrix"));
   s.integrator.maxNonlinearIterations = static_cast<int>(c.integer("integrator", "max_nonlinear_iterations"));
   s.integrator.newtonConvergence = c.real("integrator", "newton_convergence");
+  s.integrator.newtonMaxRate = c.real("integrator", "newton_max_rate");
   s.integrator.deltaGammaMaxSetup = c.real("integrator", "delta_gamma_setup");
   s.integrator.setupFrequency = c.integer("integrator", "setup_frequency");
   s.integrator.stepRatioAfterNewtonFailure = c.real("integrator", "step_ratio_after_newton_failure");

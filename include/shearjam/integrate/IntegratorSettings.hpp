@@ -87,6 +87,11 @@ struct IntegratorSettings {
   // iteration that cycles across a kink could pass as converged (docs/performance.md, "Newton's
   // convergence test").
   Real newtonConvergence = integratorDefault("newton_convergence");
+  // A Newton iteration CVODE's test accepts fails instead when its correction shrank by less than
+  // this factor since the previous one: the iteration cycles (a kink crossed between iterates) and
+  // the small corrections of stiff contacts say nothing about the residual. 0: CVODE's test alone,
+  // the default (measured: it removes some stalls, not all, at 8-14 % more steps per event).
+  Real newtonMaxRate = integratorDefault("newton_max_rate");
   // Relative change of gamma = h * beta_0 beyond which CVODE refactorises the Newton matrix
   // (CVODE's default 0.3). Between refactorisations CVODE rescales the correction by the gamma
   // ratio, so a larger value trades Newton iterations for factorisations.

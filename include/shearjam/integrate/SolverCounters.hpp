@@ -15,6 +15,8 @@ struct SolverCounters {
   long jacobian_evals = 0;        // newtonSetup calls that reported fresh Jacobian data (jcur)
   long linear_solves = 0;         // calls of OdeSystem::newtonSolve
   long located_events = 0;        // steps cut back to a located mode event (OdeSystem::modeExcursion)
+  long newton_cycles = 0;         // Newton iterations CVODE accepted but whose corrections stopped
+                                  // shrinking: counted as convergence failures (NewtonCycleTest.hpp)
 
   SolverCounters& operator+=(const SolverCounters& o) {
     steps += o.steps;
@@ -28,6 +30,7 @@ struct SolverCounters {
     jacobian_evals += o.jacobian_evals;
     linear_solves += o.linear_solves;
     located_events += o.located_events;
+    newton_cycles += o.newton_cycles;
     return *this;
   }
   friend SolverCounters operator+(SolverCounters a, const SolverCounters& b) { return a += b; }
@@ -44,6 +47,7 @@ struct SolverCounters {
     a.jacobian_evals -= b.jacobian_evals;
     a.linear_solves -= b.linear_solves;
     a.located_events -= b.located_events;
+    a.newton_cycles -= b.newton_cycles;
     return a;
   }
   bool operator==(const SolverCounters&) const = default;
