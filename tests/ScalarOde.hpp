@@ -41,7 +41,7 @@ class ScalarSystem : public OdeSystem {
     w[0] = 1 / (rtol * std::abs(y[0]) + atol);
   }
   Index numRoots() const override { return static_cast<Index>(rootFunctions.size()); }
-  void roots(Real t, const Real* y, Real* g) override {
+  void roots(Real t, const Real* y, const Real*, Real* g) override {
     for (std::size_t k = 0; k < rootFunctions.size(); ++k) g[k] = rootFunctions[k](t, y[0]);
   }
   std::vector<int> rootDirections() const override {

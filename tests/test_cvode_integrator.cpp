@@ -601,8 +601,52 @@ TEST(CvodeIntegratorTest, NewtonIterationsThatStopContractingFail) {
   EXPECT_EQ(cvodeTest.counters.newton_cycles, 0);
   EXPECT_GT(cycleTest.counters.newton_cycles, 0);
   EXPECT_GT(cycleTest.counters.nonlinear_failures, cvodeTest.counters.nonlinear_failures);
-  // Both stay on the slow solution within the tolerance (atol 1e-8, rtol 1e-6; measured 1.7e-8
-  // and 2.0e-8 up to t = 20).
-  EXPECT_LT(cvodeTest.worstError, 5e-8);
-  EXPECT_LT(cycleTest.worstError, 5e-8);
+  // Both stay on the slow solution within the tolerance (rtol 1e-6 of |y| <= 1, atol 1e-8), and the
+  // iterates the test rejects were the inaccurate ones: measured 4.8e-7 with CVODE's test alone
+  // (its coefficient 0.1), 1.8e-8 with the cycle test, for 2.7x the steps.
+  EXPECT_LT(cvodeTest.worstError, 1e-6);
+  EXPECT_LT(cycleTest.worstError, 0.1 * cvodeTest.worstError);
+}
+
+namespace {
+
+// y' = -y with one root function that records the trajectory rate CVODE passes it.
+class RecordsTrajectoryRate : public ScalarSystem {
+ public:
+  RecordsTrajectoryRate() {
+    lambda = -1;
+    rootFunctions.push_back([](Real, Real y) { return y - 1e-3; });  // never crossed before t = 5
+  }
+  void roots(Real t, const Real* y, const Real* rate, Real* g) override {
+    seen.push_back({t, y[0], rate ? rate[0] : std::nan("")});
+    ScalarSystem::roots(t, y, rate, g);
+  }
+  struct Seen {
+    Real t, y, rate;
+  };
+  std::vector<Seen> seen;
+};
+
+}  // namespace
+
+TEST(CvodeIntegratorTest, RootFunctionsAndTheProtocolSeeTheInterpolantsDerivative) {
+  RecordsTrajectoryRate ode;
+  ode.atol = 1e-10;
+  CvodeIntegrator integrator(ode, withRtol(1e-6));
+  const Real y0 = 1;
+  integrator.initialize(0, &y0);
+  Real rate = 0;
+  EXPECT_FALSE(integrator.trajectoryRate(&rate));  // no step yet: no interpolant
+  runTo(integrator, 2.0);
+  ASSERT_TRUE(integrator.trajectoryRate(&rate));
+  // The trajectory of y' = -y moves at -y, to within the tolerance.
+  EXPECT_NEAR(rate, -integrator.state()[0], 1e-4 * integrator.state()[0]);
+  ASSERT_GT(ode.seen.size(), 10u);
+  for (const auto& s : ode.seen) {
+    ASSERT_FALSE(std::isnan(s.rate)) << "no rate at t = " << s.t;
+    EXPECT_NEAR(s.rate, -s.y, 1e-3 * std::abs(s.y)) << "at t = " << s.t;
+  }
+  // After a restart the interpolant is gone until the next step.
+  integrator.restart(integrator.time(), integrator.state());
+  EXPECT_FALSE(integrator.trajectoryRate(&rate));
 }

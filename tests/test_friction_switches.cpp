@@ -54,8 +54,8 @@ TEST_P(ContactOnset, GapRootDecidesTheMode) {
   ASSERT_GE(slot, 0);
   const Index slip = RootIndex::firstSpring + 2 * slot, onset = slip + 1;
   std::vector<Real> gBefore(model.numRoots()), gAfter(model.numRoots());
-  model.roots(0, before.data(), gBefore.data());
-  model.roots(0, after.data(), gAfter.data());
+  model.roots(0, before.data(), nullptr, gBefore.data());
+  model.roots(0, after.data(), nullptr, gAfter.data());
   // The onset function falls through zero (the direction CVODE watches); the slip function of the
   // spring s = 0 does not.
   EXPECT_EQ(model.rootDirections()[onset], -1);
@@ -128,7 +128,7 @@ TEST(ContactOpening, SlidingContactThatOpensSticksWithoutASlipSwitch) {
   EXPECT_EQ(y[L.spring(slot)], spring) << "the spring is kept; it relaxes out of contact";
   // The onset root is armed again: on re-touch the gap falls through zero.
   std::vector<Real> g(model.numRoots());
-  model.roots(0, y.data(), g.data());
+  model.roots(0, y.data(), nullptr, g.data());
   EXPECT_DOUBLE_EQ(g[onset], model.evaluate(y.data()).pairs[0].gap);
 }
 

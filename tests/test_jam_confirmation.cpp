@@ -1,10 +1,12 @@
 // Jamming is a state, not a crossing (JamConfirmation.hpp): a rate that passes through zero while
-// the velocities are small is not a jam; a state that stays below both thresholds is.
+// the velocities are small is not a jam; a state that stays below both thresholds is. The root
+// function reads the rate of the computed trajectory where the stepper gives one.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "UserCaseRun.hpp"
+#include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/protocol/JamConfirmation.hpp"
 #include "shearjam/run/ResultJson.hpp"
 
@@ -89,6 +91,35 @@ TEST(JamConfirmation, AJammedStageReportsTheTimeOfItsJamNotOfItsConfirmation) {
   const StageResult f = flows.run().stages.at(0);
   ASSERT_EQ(f.end, StageEnd::StrainLimit);
   EXPECT_FALSE(f.timeToJam.has_value());
+}
+
+}  // namespace
+}  // namespace shearjam
+
+namespace shearjam {
+namespace {
+
+// Two free discs in a sheared box: they move affinely (max|V| = 0) at gdot = sigma = 1.
+TEST(JamRoot, ReadsTheTrajectorysStrainRateWhereTheStepperGivesOne) {
+  Scene scene;
+  scene.lx = scene.ly = 40;
+  scene.radius = {1, 1};
+  scene.contact = NormalContactParameters{150};
+  StressControlledModel model(scene);
+  model.setImposedStress(1);
+  model.rootSettings() = RootSettings{1e-3, kRateThreshold, 0, 5};
+  const std::vector<Real> y = model.makeState({{10, 20}, {30, 20}}, {0, 0}, 0);
+  ASSERT_NEAR(model.evaluate(y.data()).shearRate, 1, 1e-12);
+  std::vector<Real> g(model.numRoots()), rate(y.size(), 0);
+  // Without a trajectory the rate evaluated at the state decides: flowing.
+  model.roots(0, y.data(), nullptr, g.data());
+  EXPECT_NEAR(g[RootIndex::jammed], std::log(1 / kRateThreshold), 1e-9);
+  // A trajectory whose strain stands still is jammed, whatever the evaluated rate says.
+  model.roots(0, y.data(), rate.data(), g.data());
+  EXPECT_LT(g[RootIndex::jammed], 0);
+  rate[model.layout().strain()] = 1e-6;
+  model.roots(0, y.data(), rate.data(), g.data());
+  EXPECT_NEAR(g[RootIndex::jammed], std::log(1e-6 / kRateThreshold), 1e-9);
 }
 
 }  // namespace

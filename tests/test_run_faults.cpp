@@ -17,7 +17,7 @@ namespace {
 
 using namespace shearjam::testing;
 
-// 32 discs through the three reversal stages: 1082 steps (stages end at steps 386, 1026 and 1082),
+// 32 discs through the three reversal stages: 1767 steps (stages end at steps 885, 1591 and 1767),
 // checkpoints every 200.
 const std::string kCase =
     "--quiet --set system.particles=32 --set system.area_fraction=0.76 --set output.checkpoint_steps=200 "
@@ -49,7 +49,7 @@ TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
   // Before the first periodic checkpoint, inside stage 0, inside stage 1 (SIGINT), stage 2 (SIGTERM).
   // (The shell reports a process killed by SIGKILL as 137.)
   const std::vector<std::pair<std::string, int>> cuts{
-      {"1:KILL", 137}, {"300:KILL", 137}, {"700:INT", 130}, {"1050:TERM", 143}};
+      {"1:KILL", 137}, {"300:KILL", 137}, {"1300:INT", 130}, {"1700:TERM", 143}};
   for (const auto& [cut, status] : cuts) {
     SCOPED_TRACE(cut);
     const std::string dir = "cut" + cut.substr(0, cut.find(':'));
@@ -62,7 +62,7 @@ TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
       const io::Json s = io::parseJson(readFile(path(dir) / "summary.json"));
       EXPECT_TRUE(s.at("interrupted").get<bool>());
       EXPECT_EQ(s.at("stages").back().at("end"), "interrupted");
-      EXPECT_EQ(s.at("stages").size(), cut == "700:INT" ? 2u : 3u);
+      EXPECT_EQ(s.at("stages").size(), cut == "1300:INT" ? 2u : 3u);
     } else {
       EXPECT_FALSE(fs::exists(path(dir) / "summary.json"));
     }
@@ -72,7 +72,7 @@ TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
   }
   // Stopped twice, resumed twice.
   ASSERT_EQ(shearjam("run " + kCase + " --raise-after-steps 300:KILL --out again").status, 137);
-  ASSERT_EQ(shearjam("run --quiet --resume again --raise-after-steps 800:INT").status, 130);
+  ASSERT_EQ(shearjam("run --quiet --resume again --raise-after-steps 1200:INT").status, 130);
   ASSERT_EQ(shearjam("run --quiet --resume again").status, 0);
   expectSameResults(path("whole"), path("again"));
 }

@@ -17,7 +17,7 @@ namespace {
 
 using namespace shearjam::testing;
 
-// 32 discs, one stage: 361 steps, checkpoints every 50 (a stop at the first leaves 311 steps to run).
+// 32 discs, one stage: 841 steps, checkpoints every 50 (a stop at the first leaves 791 steps to run).
 const std::string kCase =
     "--quiet --set system.particles=32 --set system.area_fraction=0.76 --set output.checkpoint_steps=50 "
     "--set protocol.stage=1";

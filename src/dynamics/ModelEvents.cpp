@@ -15,18 +15,18 @@ std::vector<int> ModelEvents::directions() const {
   return d;
 }
 
-bool jammed(const Evaluation& e, const RootSettings& s) {
-  return e.maxNonaffineVelocity < s.velocityThreshold && std::abs(e.shearRate) < s.rateThreshold;
+bool jammed(const Evaluation& e, Real shearRate, const RootSettings& s) {
+  return e.maxNonaffineVelocity < s.velocityThreshold && std::abs(shearRate) < s.rateThreshold;
 }
 
-Real jamRootValue(const Evaluation& e, const RootSettings& s) {
+Real jamRootValue(const Evaluation& e, Real shearRate, const RootSettings& s) {
   // The larger of the two log-ratios: negative while both are below their thresholds.
   auto logRatio = [](Real v, Real threshold) { return std::log(std::max(v, Real(1e-300)) / threshold); };
-  return std::max(logRatio(e.maxNonaffineVelocity, s.velocityThreshold), logRatio(std::abs(e.shearRate), s.rateThreshold));
+  return std::max(logRatio(e.maxNonaffineVelocity, s.velocityThreshold), logRatio(std::abs(shearRate), s.rateThreshold));
 }
 
-void ModelEvents::rootValues(const Evaluation& e, const Real* y, Real* g) const {
-  g[RootIndex::jammed] = jamRootValue(e, settings_);
+void ModelEvents::rootValues(const Evaluation& e, const Real* y, Real shearRate, Real* g) const {
+  g[RootIndex::jammed] = jamRootValue(e, shearRate, settings_);
   g[RootIndex::strainLimit] = std::abs(e.strain - settings_.stageStartStrain) - settings_.maxStageStrain;
   if (!springRoots()) return;
   // Stick/slip switches (model.md §4), two functions per slot. A sticking spring has the slip

@@ -138,7 +138,10 @@ std::string StressControlledModel::describeComponent(Index i) const {
          (!state_.hasSprings() ? "" : springMode(slot) == SpringMode::Slide ? ", sliding" : ", sticking") + ")";
 }
 
-void StressControlledModel::roots(Real, const Real* y, Real* g) { events_.rootValues(evaluate(y), y, g); }
+void StressControlledModel::roots(Real, const Real* y, const Real* trajectoryRate, Real* g) {
+  const Evaluation& e = evaluate(y);
+  events_.rootValues(e, y, trajectoryRate ? trajectoryRate[layout().strain()] : e.shearRate, g);
+}
 
 bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std::vector<Real>& y, Real rtol) {
   if (numRoots() == RootIndex::firstSpring) return false;

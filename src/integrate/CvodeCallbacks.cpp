@@ -36,11 +36,24 @@ int rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* userData) noexcept 
                      [&] { context.ode->rhs(t, dataOf(y), dataOf(ydot)); });
 }
 
+const Real* trajectoryRateAt(CallbackContext& context, Real t) noexcept {
+  // CVODE evaluates the roots at points of the step it has just taken (and at the start of the
+  // first step, once its size is set), where its interpolant is defined.
+  if (!context.cvodeMemory || !context.trajectoryRate) return nullptr;
+  if (CVodeGetDky(context.cvodeMemory, t, 1, context.trajectoryRate) != CV_SUCCESS) return nullptr;
+  const Real* rate = dataOf(context.trajectoryRate);
+  const sunindextype n = N_VGetLength(context.trajectoryRate);
+  for (sunindextype i = 0; i < n; ++i)
+    if (!std::isfinite(rate[i])) return nullptr;
+  return rate;
+}
+
 int rootCallback(realtype t, N_Vector y, realtype* g, void* userData) noexcept {
   CallbackContext& context = contextOf(userData);
   ++context.rootEvals;
   // CVODE treats any non-zero return of a root function as fatal (CV_RTFUNC_FAIL).
-  return guardedCall(context, "root functions", t, [&] { context.ode->roots(t, dataOf(y), g); });
+  return guardedCall(context, "root functions", t,
+                     [&] { context.ode->roots(t, dataOf(y), trajectoryRateAt(context, t), g); });
 }
 
 int errorWeightCallback(N_Vector y, N_Vector w, void* userData) noexcept {

@@ -19,6 +19,10 @@ namespace shearjam::integrate::detail {
 struct CallbackContext {
   OdeSystem* ode = nullptr;
   Real rtol = 0;
+  // The CVODE memory and a vector for its interpolant's derivative, passed to the root functions
+  // as the trajectory's rate (OdeSystem::roots); null before the memory exists.
+  void* cvodeMemory = nullptr;
+  N_Vector trajectoryRate = nullptr;
 
   // Counted here because CVODE cannot see them (jacobian_evals, linear_solves) or because
   // counting them here is exact across restarts without bookkeeping (rhs, roots).
@@ -58,6 +62,8 @@ int guardedCall(CallbackContext& context, const char* what, Real t, F&& f) noexc
 
 int rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* userData) noexcept;
 int rootCallback(realtype t, N_Vector y, realtype* g, void* userData) noexcept;
+// The derivative of CVODE's interpolant at t (in context.trajectoryRate), or null where it has none.
+const Real* trajectoryRateAt(CallbackContext& context, Real t) noexcept;
 int errorWeightCallback(N_Vector y, N_Vector w, void* userData) noexcept;
 int linearSystemCallback(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype jok,
                          booleantype* jcur, realtype gamma, void* userData, N_Vector tmp1,

@@ -58,7 +58,7 @@ struct CvodeIntegrator::Impl {
   detail::CallbackContext callbacks;
   detail::LinearSolverHandle linearSolver;
   detail::MatrixHandle placeholder;
-  detail::NVectorHandle y, scratch;
+  detail::NVectorHandle y, scratch, rate;  // rate: the interpolant's derivative (the root functions')
   detail::NewtonCycleTest cycleTest;
   detail::NonlinearSolverHandle newton;  // CVODE does not own it: freed after the memory
   detail::CvodeMemoryHandle cvode;
@@ -123,6 +123,7 @@ struct CvodeIntegrator::Impl {
     void* mem = CVodeCreate(CV_BDF, sundials.get());
     if (!mem) throw NumericalError("CVodeCreate failed (out of memory)");
     cvode.reset(mem);
+    callbacks.cvodeMemory = mem;
     appliedMaxStep = -1;
     // Silence CVODE's own printing but keep its messages for our exceptions.
     check(CVodeSetErrFile(mem, nullptr), "CVodeSetErrFile");
@@ -303,11 +304,14 @@ void CvodeIntegrator::initialize(Real t0, const Real* y0) {
   if (n <= 0) throw std::invalid_argument("CvodeIntegrator: the system has no unknowns");
   // A re-creation ends a CVODE run: keep its counters, then free it before its vectors.
   m.retired += m.liveCounters();
+  m.callbacks.cvodeMemory = nullptr;
   m.cvode.reset();
   if (n != m.n) {
     m.y.reset(N_VNew_Serial(n, m.sundials.get()));
     m.scratch.reset(N_VNew_Serial(n, m.sundials.get()));
-    if (!m.y || !m.scratch) throw NumericalError("N_VNew_Serial failed (out of memory)");
+    m.rate.reset(N_VNew_Serial(n, m.sundials.get()));
+    if (!m.y || !m.scratch || !m.rate) throw NumericalError("N_VNew_Serial failed (out of memory)");
+    m.callbacks.trajectoryRate = m.rate.get();
     m.n = n;
   }
   std::memcpy(N_VGetArrayPointer(m.y.get()), y0, static_cast<std::size_t>(n) * sizeof(Real));
@@ -420,6 +424,18 @@ const Real* CvodeIntegrator::state() const {
 }
 
 Real CvodeIntegrator::time() const { return impl_->t; }
+
+bool CvodeIntegrator::trajectoryRate(Real* out) const {
+  Impl& m = *impl_;
+  m.requireMemory("trajectoryRate");
+  long stepsTaken = 0;
+  CVodeGetNumSteps(m.cvode.get(), &stepsTaken);
+  if (stepsTaken == 0) return false;  // no interpolant since the (re)start
+  const Real* rate = detail::trajectoryRateAt(m.callbacks, m.t);
+  if (!rate) return false;
+  std::memcpy(out, rate, static_cast<std::size_t>(m.n) * sizeof(Real));
+  return true;
+}
 
 Index CvodeIntegrator::size() const { return impl_->n; }
 

@@ -62,7 +62,7 @@ void ExplicitEulerIntegrator::restart(Real t, const Real* y) {
 void ExplicitEulerIntegrator::evaluateRoots(const std::vector<Real>& y, std::vector<Real>& g) {
   g.assign(static_cast<std::size_t>(ode_.numRoots()), 0);
   if (g.empty()) return;
-  ode_.roots(t_, y.data(), g.data());
+  ode_.roots(t_, y.data(), nullptr, g.data());  // the rates at y are the scheme's own
   ++counters_.root_evals;
 }
 

@@ -23,11 +23,11 @@ std::vector<ParameterDecl> integratorParameters() {
                           "matrix's approximations (small systems only: at most 4000 unknowns)"),
           integerParameter("integrator", "max_nonlinear_iterations", "6", 1, 50,
                            "Newton iterations per step before a failure"),
-          realParameter("integrator", "newton_convergence", "", "0.01", 1e-4, 1,
+          realParameter("integrator", "newton_convergence", "", "0.1", 1e-4, 1,
                         "bdf: Newton stops when its correction is below this fraction of the local error "
-                        "tolerance (CVODE's nonlinear convergence coefficient, its default 0.1). At 0.1 a "
-                        "mu = inf state on a kink can pass with Newton cycling between two sides while the "
-                        "shear rate it samples would move the strain a whole step (docs/performance.md)"),
+                        "tolerance (CVODE's nonlinear convergence coefficient). With the jam test on the "
+                        "trajectory's rate neither 0.1 nor 0.01 left a stall measured, and 0.01 costs about "
+                        "30 % more per step (docs/performance.md, \"Newton's convergence test\")"),
           realParameter("integrator", "newton_max_rate", "", "0", 0, 10,
                         "bdf: an iteration that passes Newton's convergence test fails instead when its "
                         "correction shrank by less than this factor since the previous iteration (it cycles "

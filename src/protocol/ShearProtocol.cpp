@@ -190,7 +190,12 @@ bool ShearProtocol::handleStepEvents(integrate::Stepper& integrator, const integ
   // of the root, is confirmed over a window before the stage ends (JamConfirmation.hpp).
   if (!ended) {
     const Evaluation& e = model_.evaluate(position_.state.data());
-    const bool jammedNow = jammed(e, model_.rootSettings());
+    // The trajectory's own strain rate where the stepper has one, as in the root function.
+    trajectoryRate_.resize(static_cast<std::size_t>(model_.size()));
+    const Real shearRate = integrator.trajectoryRate(trajectoryRate_.data())
+                               ? trajectoryRate_[static_cast<std::size_t>(model_.layout().strain())]
+                               : e.shearRate;
+    const bool jammedNow = jammed(e, shearRate, model_.rootSettings());
     if (position_.jam.observe(plan_.jamConfirmationTime, step.t, jammedNow, candidate || jammedNow) ==
         JamConfirmation::Verdict::Confirmed) {
       r.end = StageEnd::Jammed;

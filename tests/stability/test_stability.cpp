@@ -131,21 +131,26 @@ TEST(Stability, ReversalFromAJammedState) {
 // moved the strain by 6e-4 per step; it moved by 4e-10. Where the state solves its steps the
 // stage jams within a few hundred t0.
 TEST(Stability, AReversedStageOnAKinkJamsInsteadOfStandingStill) {
+  // This start once stood still at rest for up to 1e7 t0 (the time limit) while the shear rate
+  // evaluated at its accepted states read +-6e-8, above the 1e-8 threshold. The jam test now reads
+  // the computed trajectory's own rate, so it jams at CVODE's own Newton coefficient (0.1) as well
+  // as at a tight one.
   const std::vector<std::string> start = {"system.particles=250", "system.area_fraction=0.84", "system.seed=7",
                                           "contact.normal_stiffness=500", "friction.engagement_overlap=6e-5"};
-  const Outcome o = runHardCase(start);
-  ASSERT_EQ(o.result.stages.size(), 3u);
-  for (const StageResult& s : o.result.stages) {
-    EXPECT_NE(s.end, StageEnd::TimeLimit);
-    EXPECT_LT(s.duration, 1e4);  // measured 60, 603 and 192 t0 (at 0.1: 1.7e5, the time limit, 5.8e5)
+  for (const char* coefficient : {"integrator.newton_convergence=0.1", "integrator.newton_convergence=0.01"}) {
+    SCOPED_TRACE(coefficient);
+    std::vector<std::string> set = start;
+    set.push_back(coefficient);
+    const Outcome o = runHardCase(set);
+    ASSERT_EQ(o.result.stages.size(), 3u);
+    for (const StageResult& s : o.result.stages) {
+      EXPECT_NE(s.end, StageEnd::TimeLimit);
+      // measured 117, 42 and 118 t0 at 0.1 (before: 1.7e5, the time limit, 5.8e5)
+      EXPECT_LT(s.duration, 1e4);
+    }
+    EXPECT_TRUE(o.result.stages[1].jammed());
+    expectBounded(o, 0.03);
   }
-  EXPECT_TRUE(o.result.stages[1].jammed());
-  expectBounded(o, 0.03);
-  // The claim is the coefficient's: at CVODE's default the same start stands still, already in its
-  // first stage (1.7e5 t0 before its jam is confirmed, against 60 t0 above).
-  std::vector<std::string> loose = start;
-  for (const char* o : {"integrator.newton_convergence=0.1", "protocol.stage=1"}) loose.push_back(o);
-  EXPECT_GT(runHardCase(loose).result.stages[0].duration, 1e4);
 }
 
 TEST(Stability, ManyStickSlipSwitchesMuPointOne) {

@@ -23,9 +23,13 @@ struct RootSettings {
 
 // The jam criterion (model.md §6): max_i |V_i| below v_th and |gdot| below gdot_th. The protocol
 // confirms a jam with the predicate; the root function is its continuous form, log-scaled because
-// both decay exponentially near jamming.
-bool jammed(const Evaluation& e, const RootSettings& s);
-Real jamRootValue(const Evaluation& e, const RootSettings& s);
+// both decay exponentially near jamming. shearRate is the computed trajectory's strain rate where
+// the stepper gives one (OdeSystem::roots), else e.shearRate: at rest, with steps of 1e3-1e4 t0,
+// the rate evaluated at an accepted state carries the force balance of a position error far below
+// the tolerance (+-6e-8 against the 1e-8 threshold) while the strain it integrates stands still
+// (docs/performance.md, "Newton's convergence test").
+bool jammed(const Evaluation& e, Real shearRate, const RootSettings& s);
+Real jamRootValue(const Evaluation& e, Real shearRate, const RootSettings& s);
 
 // Indices of the root functions.
 struct RootIndex {
@@ -43,8 +47,8 @@ class ModelEvents {
   const RootSettings& settings() const { return settings_; }
   Index count() const;
   std::vector<int> directions() const;
-  // The root functions g at the state y of evaluation e.
-  void rootValues(const Evaluation& e, const Real* y, Real* g) const;
+  // The root functions g at the state y of evaluation e, moving at shearRate (see jammed()).
+  void rootValues(const Evaluation& e, const Real* y, Real shearRate, Real* g) const;
   // Apply the stick/slip switches of the roots found at the state y of evaluation e; true when a
   // mode changed or y was edited (the caller then restarts from y). A spring left over from an
   // earlier contact that is larger than springTolerance is dropped at onset.

@@ -57,7 +57,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   // largest spring rate and |gdot| times the largest radius (the affine motion across a particle).
   Real displacementRate(const Real* y, const Real* ydot) const override;
   Index numRoots() const override { return events_.count(); }
-  void roots(Real t, const Real* y, Real* g) override;
+  void roots(Real t, const Real* y, const Real* trajectoryRate, Real* g) override;
   std::vector<int> rootDirections() const override { return events_.directions(); }
   // Moves the contact phases to y's (counting the events); with located events a phase change is
   // a restart.

@@ -48,6 +48,7 @@ class CvodeIntegrator final : public Stepper {
 
   const Real* state() const override;  // y at time()
   Real time() const override;          // time of the last returned state
+  bool trajectoryRate(Real* out) const override;  // the interpolant's derivative at time()
   Index size() const;
 
   // Dense output inside the last internal step (CVodeGetDky, k = 0).

@@ -24,7 +24,9 @@ class FiniteDifferenceNewton final : public OdeSystem {
   void errorWeights(const Real* y, Real rtol, Real* w) const override { inner_.errorWeights(y, rtol, w); }
   Real displacementRate(const Real* y, const Real* ydot) const override { return inner_.displacementRate(y, ydot); }
   Index numRoots() const override { return inner_.numRoots(); }
-  void roots(Real t, const Real* y, Real* g) override { inner_.roots(t, y, g); }
+  void roots(Real t, const Real* y, const Real* trajectoryRate, Real* g) override {
+    inner_.roots(t, y, trajectoryRate, g);
+  }
   std::vector<int> rootDirections() const override { return inner_.rootDirections(); }
   StepRequest afterStep(Real t, const Real* y) override { return inner_.afterStep(t, y); }
   void lockModes(bool on) override { inner_.lockModes(on); }

@@ -83,9 +83,9 @@ struct IntegratorSettings {
   int maxConvergenceFailures = 10;
   int maxErrorTestFailures = 20;
   // Newton's convergence test: the weighted correction below this (CVODE's nonlinear convergence
-  // coefficient). Newton's corrections are tiny where the contacts are stiff, so at CVODE's 0.1 an
-  // iteration that cycles across a kink could pass as converged (docs/performance.md, "Newton's
-  // convergence test").
+  // coefficient, CVODE's own 0.1). Where contacts are stiff a state that passes it can still carry a
+  // shear rate of 1e-7 at rest; the jam test reads the trajectory's rate instead, and 0.01 then
+  // costs more per step for nothing measured (docs/performance.md, "Newton's convergence test").
   Real newtonConvergence = integratorDefault("newton_convergence");
   // A Newton iteration CVODE's test accepts fails instead when its correction shrank by less than
   // this factor since the previous one: the iteration cycles (a kink crossed between iterates) and

@@ -54,9 +54,12 @@ class OdeSystem {
     return rate;
   }
 
-  // Root functions g_k(t, y); CVODE locates their sign changes.
+  // Root functions g_k(t, y); CVODE locates their sign changes. trajectoryRate is the derivative of
+  // the computed trajectory at t (CVODE's interpolant, consistent with how the state moves), or null
+  // where the stepper has none (explicit schemes, the first step after a restart): the system then
+  // uses its own rates at y.
   virtual Index numRoots() const { return 0; }
-  virtual void roots(Real /*t*/, const Real* /*y*/, Real* /*g*/) {}
+  virtual void roots(Real /*t*/, const Real* /*y*/, const Real* /*trajectoryRate*/, Real* /*g*/) {}
   // Per root: -1 only falling, +1 only rising, 0 both.
   virtual std::vector<int> rootDirections() const { return std::vector<int>(numRoots(), 0); }
 

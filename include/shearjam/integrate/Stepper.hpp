@@ -41,6 +41,10 @@ class Stepper {
 
   virtual const Real* state() const = 0;  // y at time()
   virtual Real time() const = 0;          // time of the last returned state
+  // The derivative of the computed trajectory at time() (an implicit stepper's interpolant: how the
+  // state it returns actually moves), or false where the stepper has none (explicit schemes, no
+  // step since the last restart).
+  virtual bool trajectoryRate(Real* /*out*/) const { return false; }
   virtual SolverCounters counters() const = 0;
   // Which component dominates the last step's weighted local error estimate, in the system's words
   // (OdeSystem::describeComponent): what limits the step. Empty where the stepper has no estimate.

@@ -149,6 +149,7 @@ class ShearProtocol {
   ProtocolPosition position_;
   std::vector<StageResult> finished_;
   const integrate::Stepper* integrator_ = nullptr;  // the one running, for counters
+  std::vector<Real> trajectoryRate_;  // the stepper's trajectory rate after a step (scratch)
   long pauseEvery_ = 0;
   std::function<bool()> stopRequested_;
   ProtocolStatus status_ = ProtocolStatus::Finished;
