@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# One case-file key over several values and seeds: per run the end and strain of every stage, the
-# steps, events, steps per event, Newton failures and rejected cycles, the longest stretch where the
-# sampled shear rate and the strain disagree (bench/stalled_samples.py) and the CPU seconds.
+# One case-file key over several values and seeds: per run the end, strain and Z of every stage,
+# the steps, events, steps per event, Newton iterations, failures and rejected cycles, the longest
+# stretch where the sampled shear rate and the strain disagree (bench/stalled_samples.py) and the
+# CPU seconds.
 # Usage: bench/setting_ensemble.sh KEY "values" [N] [phi] ["seeds"]
 #   e.g. bench/setting_ensemble.sh integrator.newton_max_rate "0 0.9" 250 0.77 "1 2 3 4 5 6 7 8"
 # Environment: CASE (a case file; default none: stage +1, max_strain 2), SET (extra key=value
@@ -24,7 +25,7 @@ one_run() {  # value seed
 export -f one_run
 export BIN OUT N PHI CASE SET KEY
 for v in $VALUES; do for s in $SEEDS; do echo "$v $s"; done; done | xargs -P "${JOBS:-1}" -n 2 bash -c 'one_run "$@"' _
-printf "%s\tseed\tstage ends\tstrains\tsteps\tevents\tsteps_per_event\tnewton_failures\tnewton_cycles\tlongest_disagreement_t0\tcpu_s\n" "$KEY"
+printf "%s\tseed\tstage ends\tstrains\tZ\tsteps\tevents\tsteps_per_event\tnewton_iterations\tnewton_failures\tnewton_cycles\tlongest_disagreement_t0\tcpu_s\n" "$KEY"
 for v in $VALUES; do
   for s in $SEEDS; do
     /usr/bin/python3 - "$OUT/v$v-s$s" "$v" "$s" "$("$STALLS" "$OUT/v$v-s$s/timeseries.tsv" 2>/dev/null | cut -f3)" <<'PY'
@@ -39,8 +40,9 @@ cpu = sum(float(x) for x in open(f"{d}.cpu").read().split()[-2:])
 events = sum(x["work"]["events"] for x in st)
 ends = ",".join(x["end"] for x in st)
 strains = ",".join(f"{x['strain']:.4f}" for x in st)
-print(f"{v}\t{s}\t{ends}\t{strains}\t{w['steps']}\t{events}\t{w['steps'] / max(events, 1):.3f}\t"
-      f"{w['nonlinear_failures']}\t{w.get('newton_cycles', 0)}\t{stall}\t{cpu:.1f}")
+zs = ",".join(f"{x['Z']:.3f}" for x in st)
+print(f"{v}\t{s}\t{ends}\t{strains}\t{zs}\t{w['steps']}\t{events}\t{w['steps'] / max(events, 1):.3f}\t"
+      f"{w['nonlinear_iterations']}\t{w['nonlinear_failures']}\t{w.get('newton_cycles', 0)}\t{stall}\t{cpu:.1f}")
 PY
   done
 done
