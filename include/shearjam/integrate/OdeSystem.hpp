@@ -56,8 +56,7 @@ class OdeSystem {
 
   // Root functions g_k(t, y); CVODE locates their sign changes. trajectoryRate is the derivative of
   // the computed trajectory at t (CVODE's interpolant, consistent with how the state moves), or null
-  // where the stepper has none (explicit schemes, the first step after a restart): the system then
-  // uses its own rates at y.
+  // where the stepper has none (explicit schemes): the system then uses its own rates at y.
   virtual Index numRoots() const { return 0; }
   virtual void roots(Real /*t*/, const Real* /*y*/, const Real* /*trajectoryRate*/, Real* /*g*/) {}
   // Per root: -1 only falling, +1 only rising, 0 both.
