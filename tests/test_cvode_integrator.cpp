@@ -14,6 +14,7 @@
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/integrate/CvodeIntegrator.hpp"
+#include "CvodeRun.hpp"
 #include "ScalarOde.hpp"
 #include "shearjam/linalg/KluSolver.hpp"
 
@@ -28,18 +29,8 @@ using shearjam::integrate::StepRequest;
 using Status = CvodeIntegrator::StepStatus;
 using shearjam::testing::ScalarSystem;
 
-IntegratorSettings withRtol(Real rtol) {
-  IntegratorSettings s;
-  s.rtol = rtol;
-  return s;
-}
-
-// Steps to tEnd, ignoring roots; returns the number of step() calls.
-long runTo(CvodeIntegrator& integrator, Real tEnd) {
-  long calls = 0;
-  while (integrator.step(tEnd).status != Status::StopTime) ++calls;
-  return calls + 1;
-}
+using shearjam::testing::runTo;
+using shearjam::testing::withRtol;
 
 Real decayErrorAtOne(Real rtol) {
   ScalarSystem decay;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "CvodeRun.hpp"
 #include "ScalarOde.hpp"
 #include "shearjam/integrate/CvodeIntegrator.hpp"
 
@@ -16,16 +17,8 @@ using shearjam::integrate::IntegratorSettings;
 using Status = CvodeIntegrator::StepStatus;
 using shearjam::testing::ScalarSystem;
 
-IntegratorSettings withRtol(Real rtol) {
-  IntegratorSettings s;
-  s.rtol = rtol;
-  return s;
-}
-
-void runTo(CvodeIntegrator& integrator, Real tEnd) {
-  while (integrator.step(tEnd).status != Status::StopTime) {
-  }
-}
+using shearjam::testing::runTo;
+using shearjam::testing::withRtol;
 
 }  // namespace
 
