@@ -2,14 +2,17 @@
 // SIGHUP and SIGXCPU each stop a run gracefully after the current step (exit 128 + the signal, an
 // interrupted summary, a run that resumes to the uninterrupted result); a repeat within a second
 // is the same request (two SIGTERMs a millisecond apart, as GNU timeout sends to the process and
-// its group); a SIGINT a second or more after the first ends the process at once; a closed
-// stdout and stderr (SIGPIPE) do not end a run at all.
+// its group), also when it arrives inside a METIS call; a SIGINT a second or more after the first
+// ends the process at once; a closed stdout and stderr (SIGPIPE) do not end a run at all.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
 
+#include <Eigen/SparseCore>
+
 #include "CliHarness.hpp"
 #include "shearjam/io/Json.hpp"
+#include "shearjam/linalg/BlockCholesky.hpp"
 #include "shearjam/run/StopSignals.hpp"
 
 namespace shearjam {
@@ -54,6 +57,80 @@ TEST(StopSignals, ARepeatWithinASecondIsOneRequestALaterOneEndsAtOnce) {
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the child exited with " << WEXITSTATUS(status);
   EXPECT_EQ(WTERMSIG(status), SIGINT);
+}
+
+// The pattern of a w x h lattice of 3x3 blocks with nearest and diagonal neighbours (a packing's).
+Eigen::SparseMatrix<double> latticePattern(int w, int h) {
+  std::vector<Eigen::Triplet<double>> t;
+  const auto couple = [&](int i, int j) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        t.emplace_back(3 * i + r, 3 * j + c, 1.0);
+        if (i != j) t.emplace_back(3 * j + c, 3 * i + r, 1.0);
+      }
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int i = y * w + x;
+      couple(i, i);
+      if (x + 1 < w) couple(i, i + 1);
+      if (y + 1 < h) couple(i, i + w);
+      if (x + 1 < w && y + 1 < h) couple(i, i + w + 1);
+    }
+  Eigen::SparseMatrix<double> A(3 * w * h, 3 * w * h);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  return A;
+}
+
+// METIS (called on every new pattern by the automatic ordering) puts its own SIGTERM handler in
+// for the length of each call, one that longjmps back into METIS: a SIGTERM arriving then never
+// reached the stop handler, ended the process (glibc's longjmp check aborts; CI saw "ended by
+// signal 6" in the test below) or left it hung. A burst of SIGTERMs at a process that does nothing but order
+// patterns with METIS must reach the stop handler and end nothing.
+TEST(StopSignals, SigtermsThatArriveInsideMetisReachTheStopHandler) {
+  const Eigen::SparseMatrix<double> A = latticePattern(60, 60);
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    app::StopSignals signals;
+    linalg::BlockCholesky cholesky(linalg::BlockCholesky::Ordering::Metis);
+    cholesky.analyzePattern(A);
+    const char byte = 1;
+    if (::write(ready[1], &byte, 1) != 1) ::_exit(12);
+    int analyses = 0;
+    // Ordering on after the burst (300 ms), well inside the one-second window of repeats.
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
+    while (std::chrono::steady_clock::now() < end) {
+      cholesky.analyzePattern(A);
+      ++analyses;
+    }
+    ::_exit(app::StopSignals::received() != SIGTERM ? 10 : analyses < 10 ? 11 : 0);
+  }
+  ::close(ready[1]);
+  char byte = 0;
+  ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+  ::close(ready[0]);
+  const auto burstEnd = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+  while (std::chrono::steady_clock::now() < burstEnd) {
+    ::kill(pid, SIGTERM);
+    ::usleep(200);
+  }
+  // A longjmp out of a handler that interrupted srandom (METIS seeds its generator on each call)
+  // leaves the generator's lock taken, and the next call waits for it for ever: a hang fails too.
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      FAIL() << "hung in METIS after the SIGTERMs";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: no SIGTERM reached the handler; 11: METIS too slow to test";
 }
 
 TEST_F(Cli, EachStopSignalStopsGracefullyAndResumesToTheSameResult) {

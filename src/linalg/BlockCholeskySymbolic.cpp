@@ -1,5 +1,7 @@
 #include "BlockCholeskySymbolic.hpp"
 
+#include "MetisSignalShield.hpp"
+
 #include <amd.h>
 #include <cholmod.h>
 
@@ -110,6 +112,7 @@ std::vector<int> metisOrdering(const Graph& g, bool cholmodNestedDissection) {
   S.sorted = 1;
   S.packed = 1;
   int ok = 0;
+  const MetisSignalShield shield;  // METIS traps SIGTERM for itself while it runs
   if (cholmodNestedDissection) {
     std::vector<int> cparent(g.n), cmember(g.n);
     ok = cholmod_nested_dissection(&S, nullptr, 0, perm.data(), cparent.data(), cmember.data(),

@@ -360,10 +360,7 @@ int execute(PreparedRun& p, const fs::path& dir, const CommandLine& cl) {
     model.toleranceScales() = setup.tolerances;
     const ProtocolPosition start = restoreModel(model, k);
     ShearProtocol protocol(model, setup.integrator, setup.plan);
-    protocol.setPauses(setup.output.checkpointSteps, [] {
-      StopSignals::reassert();
-      return StopSignals::received() != 0;
-    });
+    protocol.setPauses(setup.output.checkpointSteps, [] { return StopSignals::received() != 0; });
     RunRecorder recorder(dir, model, setup.output.snapshotStrain, k.recorder);
     recorder.restoreTable(rows);
     protocol.addObserver(recorder);

@@ -17,7 +17,6 @@ long nanosecondsSinceFirst() {
 
 extern "C" void onStopSignal(int signal);
 
-// Our handler for `signal` (sigaction is async-signal-safe).
 void install(int signal, struct sigaction* previous) {
   struct sigaction action {};
   action.sa_handler = onStopSignal;
@@ -27,11 +26,9 @@ void install(int signal, struct sigaction* previous) {
   sigaction(signal, &action, previous);
 }
 
+// (METIS, which puts its own SIGTERM handler in while it runs, is kept out by linalg's
+// MetisSignalShield.)
 extern "C" void onStopSignal(int signal) {
-  // Put ourselves back first: a library may have reinstalled this handler with signal()'s one-shot
-  // semantics (METIS's GKlib traps SIGTERM and SIGABRT around its calls and restores the handler
-  // so), which would make the next SIGTERM kill the process.
-  install(signal, nullptr);
   if (g_received == 0) {
     timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
@@ -57,11 +54,8 @@ StopSignals::StopSignals() {
   for (std::size_t k = 0; k < std::size(kSignals); ++k) install(kSignals[k], &previous_[k]);
 }
 
-void StopSignals::reassert() {
-  for (int s : kSignals) install(s, nullptr);
-}
-
 StopSignals::~StopSignals() {
+  if (g_received != 0) return;
   for (std::size_t k = 0; k < std::size(kSignals); ++k) sigaction(kSignals[k], &previous_[k], nullptr);
 }
 

@@ -16,15 +16,15 @@ namespace shearjam::app {
 class StopSignals {
  public:
   StopSignals();   // installs the handlers
-  ~StopSignals();  // restores the previous ones
+  // Restores the previous ones, unless a stop was requested: a repeat of that request inside the
+  // window (GNU timeout's second SIGTERM, a millisecond later) can arrive while the process writes
+  // its last files and exits, and must still be the same request, not the default action.
+  ~StopSignals();
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
 
   // The first stop signal received since construction, 0 if none.
   static int received();
-  // Installs the handlers again, as they were: a library may have replaced them with one-shot
-  // ones (StopSignals.cpp). Cheap (four system calls); the run calls it after every step.
-  static void reassert();
 
   // The signals handled, in this order.
   static constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGXCPU};
