@@ -11,6 +11,7 @@
 #include <ostream>
 #include <vector>
 
+#include "TestScenes.hpp"
 #include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/protocol/ShearProtocol.hpp"
 
@@ -277,6 +278,37 @@ TEST(ContactOnsetSpring, CollisionKeepsCoulombBound) {
   // Within ten spring tolerances of the cone: k_t rtol scale_spring = 5e-5 at this test's rtol (1e-6)
   // and scale (1 a); sliding springs drift off the cone by their integration error.
   EXPECT_LT(bound.worstExcess, 1e-3 * mu) << "a sticking spring outside the Coulomb cone; largest normal force " << bound.maxNormalForce;
+}
+
+// The switch functions are formed in the pass after the solve where the root functions ask, and in
+// a loop of their own where the state's evaluation was memoised for a right-hand side: the root
+// functions must be the same to the bit, for sticking, sliding, unlisted and free slots alike.
+TEST(SwitchFunctions, TheSameFormedInThePassOrAfterARightHandSide) {
+  const Scene scene = testing::withAllEffects(testing::bidisperseScene(40, 0.80, 3), mu);
+  StressControlledModel model(scene);
+  const std::vector<Real> y0 = model.makeState(
+      testing::partiallyRelaxed(scene, testing::randomPositions(scene, 3), 0.01), std::vector<Real>(40, 0.0), 0);
+  StagePlan plan;
+  plan.stresses = {1};
+  plan.maxStageStrain = 0.1;
+  integrate::IntegratorSettings settings;
+  ShearProtocol protocol(model, settings, plan);
+  const ProtocolResult r = protocol.run(y0);
+  ASSERT_EQ(r.stages.size(), 1u);
+  const std::vector<Real> y = protocol.position().state;
+  int sliding = 0;
+  for (Index slot = 0; slot < model.layout().springCapacity; ++slot)
+    sliding += model.springSlots().owner(slot).i >= 0 && model.springMode(slot) == SpringMode::Slide;
+  ASSERT_GT(sliding, 0) << "no sliding spring: the comparison would miss the sliding branch";
+
+  std::vector<Real> ydot(y.size()), afterRhs(model.numRoots()), inThePass(model.numRoots());
+  model.rhs(0, y.data(), ydot.data());  // memoised without the switch functions
+  model.roots(0, y.data(), nullptr, afterRhs.data());
+  std::vector<Real> other = y;
+  other[model.layout().strain()] += 1e-9;
+  model.rhs(0, other.data(), ydot.data());  // y's evaluation is gone: roots evaluate afresh
+  model.roots(0, y.data(), nullptr, inThePass.data());
+  EXPECT_EQ(afterRhs, inThePass);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // velocity solves, gdot from the imposed stress, then the state rates, the springs' in one pass.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "shearjam/core/Errors.hpp"
 #include "shearjam/dynamics/DirectForces.hpp"
@@ -11,13 +12,13 @@
 
 namespace shearjam {
 
-void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e) {
+void StressControlledModel::computeEvaluation(const Real* y, Evaluation& e, bool switchFunctions) {
   readState(y, e);
   const Real strainStressletXY = passOverPairs(y, e);
   solveVelocities(e);
   controlStress(e, strainStressletXY);
   computeParticleRates(y, e);
-  computeSpringRates(y, e);
+  computeSpringRates(y, e, switchFunctions);
   // NaN from a degenerate pair (coincident centres) or an overflowing solve: let CVODE cut the step.
   if (!e.rates.allFinite()) throw RecoverableError("the state rates are not finite");
 }
@@ -135,10 +136,13 @@ void StressControlledModel::computeParticleRates(const Real* y, Evaluation& e) c
   e.rates(L.strain()) = e.shearRate;
 }
 
-// The springs' rates (the spring term's state law): relaxing out of contact, the Coulomb rule in it.
-void StressControlledModel::computeSpringRates(const Real* y, Evaluation& e) const {
+// The pass over the spring slots' pairs after the solve: the springs' rates (the spring term's
+// state law: relaxing out of contact, the Coulomb rule in it) and, where the root functions ask
+// (finite mu), each slot's two stick/slip switch functions.
+void StressControlledModel::computeSpringRates(const Real* y, Evaluation& e, bool switches) const {
   e.slidingVelocity.clear();
   e.coneRate.clear();
+  e.switchFunctionsFormed = switches;
   const TangentialSpringTerm* springs = terms_.springs();
   if (!springs) return;
   const StateLayout& L = state_.layout();
@@ -147,17 +151,50 @@ void StressControlledModel::computeSpringRates(const Real* y, Evaluation& e) con
   e.slidingVelocity.assign(e.pairs.size(), 0.0);
   e.coneRate.assign(e.pairs.size(), 0.0);
   const auto& slotOf = state_.slots().slotOf();
-  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-    const PairGeometry& g = e.pairs[k];
-    const Index slot = slotOf[k];
-    if (slot < 0 || !NormalContact::inContact(g)) continue;
-    PairVector pairRates;
-    pairRates << e.rates.segment<3>(3 * g.i), e.rates.segment<3>(3 * g.j);
-    const auto rate = springs->contactRate(g, state_.mode(slot), y[L.spring(slot)], pairRates, e.shearRate);
-    e.slidingVelocity[k] = rate.slidingVelocity;
-    e.coneRate[k] = rate.coneRate;
-    e.rates(L.spring(slot)) = rate.rate;
+  // One loop for each case, so that the right-hand sides' (no switch functions) is the loop of
+  // the spring rates alone: one shared loop that tested the flag per pair cost them 17 % more.
+  const auto pass = [&](auto withSwitches) {
+    for (std::size_t k = 0; k < e.pairs.size(); ++k) {
+      const PairGeometry& g = e.pairs[k];
+      const Index slot = slotOf[k];
+      if (slot < 0) continue;
+      const bool touching = NormalContact::inContact(g);
+      if constexpr (!withSwitches) {
+        if (!touching) continue;
+      }
+      const SpringMode mode = state_.mode(slot);
+      if (touching) {
+        PairVector pairRates;
+        pairRates << e.rates.segment<3>(3 * g.i), e.rates.segment<3>(3 * g.j);
+        const auto rate = springs->contactRate(g, mode, y[L.spring(slot)], pairRates, e.shearRate);
+        e.slidingVelocity[k] = rate.slidingVelocity;
+        e.coneRate[k] = rate.coneRate;
+        e.rates(L.spring(slot)) = rate.rate;
+      }
+      if constexpr (withSwitches)
+        events_.pairSwitchFunctions(g, mode, y[L.spring(slot)], e.slidingVelocity[k], e.coneRate[k],
+                                    &e.switchFunctions[2 * slot]);
+    }
+  };
+  if (switches) {
+    events_.unlistedSwitchFunctions(e.switchFunctions);
+    pass(std::true_type{});
+  } else {
+    pass(std::false_type{});
   }
+}
+
+// The switch functions of an evaluation formed without them (a right-hand side at the state the
+// root functions now ask about): the same values, in a loop of their own.
+void StressControlledModel::formSwitchFunctions(const Real* y, Evaluation& e) const {
+  const StateLayout& L = state_.layout();
+  events_.unlistedSwitchFunctions(e.switchFunctions);
+  const auto& slotOf = state_.slots().slotOf();
+  for (std::size_t k = 0; k < e.pairs.size(); ++k)
+    if (const Index slot = slotOf[k]; slot >= 0)
+      events_.pairSwitchFunctions(e.pairs[k], state_.mode(slot), y[L.spring(slot)], e.slidingVelocity[k],
+                                  e.coneRate[k], &e.switchFunctions[2 * slot]);
+  e.switchFunctionsFormed = true;
 }
 
 }  // namespace shearjam

@@ -6,7 +6,7 @@
 namespace shearjam {
 
 Index ModelEvents::count() const {
-  return RootIndex::firstSpring + (springRoots() ? 2 * state_.layout().springCapacity : 0);
+  return RootIndex::firstSpring + (locatesSwitches() ? 2 * state_.layout().springCapacity : 0);
 }
 
 std::vector<int> ModelEvents::directions() const {
@@ -25,42 +25,43 @@ Real jamRootValue(const Evaluation& e, Real shearRate, const RootSettings& s) {
   return std::max(logRatio(e.maxNonaffineVelocity, s.velocityThreshold), logRatio(std::abs(shearRate), s.rateThreshold));
 }
 
-void ModelEvents::rootValues(const Evaluation& e, const Real* y, Real shearRate, Real* g) const {
+// Stick/slip switches (model.md §4), two functions per slot. A sticking spring has the slip
+// function g = mu k_n (-h) - k_t |s| and the contact-onset function h; a sliding one the stick
+// function below (-1 out of contact, so that a sliding contact that opens sticks again). A free
+// slot sits at (-1, +1), which no owner or mode change turns into a spurious sign change.
+void ModelEvents::unlistedSwitchFunctions(std::vector<Real>& out) const {
+  const SpringSlots& slots = state_.slots();
+  out.resize(2 * state_.layout().springCapacity);
+  for (Index slot = 0; slot < state_.layout().springCapacity; ++slot) {
+    out[2 * slot] = -1;
+    out[2 * slot + 1] = slots.owner(slot).i >= 0 ? -1 : 1;
+  }
+}
+
+void ModelEvents::pairSwitchFunctions(const PairGeometry& g, SpringMode mode, Real s, Real slidingVelocity,
+                                      Real coneRate, Real* two) const {
+  if (mode == SpringMode::Stick) {
+    two[0] = springs_->slipMargin(g, s);
+    // At contact onset the cone has zero radius: g only touches zero there, from below, so it
+    // cannot see a contact that forms sliding (its spring then grew far outside the cone and the
+    // tangential force jumped at the next opening). The gap falling through zero can.
+    two[1] = g.gap;
+  } else if (NormalContact::inContact(g)) {
+    // A sliding spring sticks again when v_t turns inwards faster than the cone moves: the kink
+    // of the sliding rule, located here so that Newton never iterates across it.
+    two[1] = TangentialSpring::outwardExcess(s, slidingVelocity, coneRate);
+  }
+}
+
+void ModelEvents::rootValues(const Evaluation& e, Real shearRate, Real* g) const {
   g[RootIndex::jammed] = jamRootValue(e, shearRate, settings_);
   g[RootIndex::strainLimit] = std::abs(e.strain - settings_.stageStartStrain) - settings_.maxStageStrain;
-  if (!springRoots()) return;
-  // Stick/slip switches (model.md §4), two functions per slot. A sticking spring has the slip
-  // function g = mu k_n (-h) - k_t |s| and the contact-onset function h; a sliding one the stick
-  // function below (-1 out of contact, so that a sliding contact that opens sticks again). A free
-  // slot sits at (-1, +1), which no owner or mode change turns into a spurious sign change.
-  const StateLayout& L = state_.layout();
-  const SpringSlots& slots = state_.slots();
-  for (Index slot = 0; slot < L.springCapacity; ++slot) {
-    g[RootIndex::firstSpring + 2 * slot] = -1;
-    g[RootIndex::firstSpring + 2 * slot + 1] = slots.owner(slot).i >= 0 ? -1 : 1;
-  }
-  const auto& slotOf = slots.slotOf();
-  for (std::size_t k = 0; k < e.pairs.size(); ++k) {
-    const Index slot = slotOf[k];
-    if (slot < 0) continue;
-    const Real s = y[L.spring(slot)];
-    if (state_.mode(slot) == SpringMode::Stick) {
-      g[RootIndex::firstSpring + 2 * slot] = springs_->slipMargin(e.pairs[k], s);
-      // At contact onset the cone has zero radius: g only touches zero there, from below, so it
-      // cannot see a contact that forms sliding (its spring then grew far outside the cone and the
-      // tangential force jumped at the next opening). The gap falling through zero can.
-      g[RootIndex::firstSpring + 2 * slot + 1] = e.pairs[k].gap;
-    } else if (NormalContact::inContact(e.pairs[k])) {
-      // A sliding spring sticks again when v_t turns inwards faster than the cone moves: the kink
-      // of the sliding rule, located here so that Newton never iterates across it.
-      g[RootIndex::firstSpring + 2 * slot + 1] = TangentialSpring::outwardExcess(s, e.slidingVelocity[k], e.coneRate[k]);
-    }
-  }
+  if (locatesSwitches()) std::copy(e.switchFunctions.begin(), e.switchFunctions.end(), g + RootIndex::firstSpring);
 }
 
 bool ModelEvents::applySpringRoots(const std::vector<int>& found, const Evaluation& e, std::vector<Real>& y,
                                    Real springTolerance) {
-  if (!springRoots()) return false;
+  if (!locatesSwitches()) return false;
   const StateLayout& L = state_.layout();
   bool changed = false;
   const auto& slotOf = state_.slots().slotOf();

@@ -76,10 +76,14 @@ bool StressControlledModel::cached(const Real* y) const {
   return static_cast<Index>(cache_.state.size()) == n && std::memcmp(cache_.state.data(), y, sizeof(Real) * n) == 0;
 }
 
-const Evaluation& StressControlledModel::evaluate(const Real* y) {
-  if (cached(y)) return cache_;
+const Evaluation& StressControlledModel::evaluate(const Real* y, bool switchFunctions) {
+  const bool switches = switchFunctions && events_.locatesSwitches();
+  if (cached(y)) {
+    if (switches && !cache_.switchFunctionsFormed) formSwitchFunctions(y, cache_);
+    return cache_;
+  }
   try {
-    computeEvaluation(y, cache_);
+    computeEvaluation(y, cache_, switches);
   } catch (...) {
     // A failed evaluation leaves cache_ half written under y's key: the next evaluate(y) (the
     // failure diagnostic, a retry at the same state) would read stale or empty vectors.
@@ -139,8 +143,8 @@ std::string StressControlledModel::describeComponent(Index i) const {
 }
 
 void StressControlledModel::roots(Real, const Real* y, const Real* trajectoryRate, Real* g) {
-  const Evaluation& e = evaluate(y);
-  events_.rootValues(e, y, trajectoryRate ? trajectoryRate[layout().strain()] : e.shearRate, g);
+  const Evaluation& e = evaluate(y, /*switchFunctions=*/true);
+  events_.rootValues(e, trajectoryRate ? trajectoryRate[layout().strain()] : e.shearRate, g);
 }
 
 bool StressControlledModel::applySpringRoots(const std::vector<int>& found, std::vector<Real>& y, Real rtol) {

@@ -38,6 +38,10 @@ struct Evaluation {
 
   // Per listed pair, with friction: relative sliding velocity v_t and cone rate.
   std::vector<Real> slidingVelocity, coneRate;
+  // With finite mu, per spring slot: its two stick/slip switch functions (ModelEvents), formed by
+  // the pass after the solve with the spring rates where the root functions ask; they copy them.
+  std::vector<Real> switchFunctions;
+  bool switchFunctionsFormed = false;
 };
 
 }  // namespace shearjam

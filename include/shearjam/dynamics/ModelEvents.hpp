@@ -47,8 +47,17 @@ class ModelEvents {
   const RootSettings& settings() const { return settings_; }
   Index count() const;
   std::vector<int> directions() const;
-  // The root functions g at the state y of evaluation e, moving at shearRate (see jammed()).
-  void rootValues(const Evaluation& e, const Real* y, Real shearRate, Real* g) const;
+  // Whether the stick/slip switches are located (finite mu): two root functions per spring slot.
+  bool locatesSwitches() const { return springs_ && springs_->finiteFriction(); }
+  // The switch functions of every slot as they are without a listed pair (two per slot; out is
+  // resized and every entry written).
+  void unlistedSwitchFunctions(std::vector<Real>& out) const;
+  // The two switch functions of a listed pair's slot: geometry g, spring s in `mode`, and in
+  // contact its sliding velocity and cone rate (the pass after the solve calls it).
+  void pairSwitchFunctions(const PairGeometry& g, SpringMode mode, Real s, Real slidingVelocity, Real coneRate,
+                           Real* two) const;
+  // The root functions g of evaluation e, moving at shearRate (see jammed()).
+  void rootValues(const Evaluation& e, Real shearRate, Real* g) const;
   // Apply the stick/slip switches of the roots found at the state y of evaluation e; true when a
   // mode changed or y was edited (the caller then restarts from y). A spring left over from an
   // earlier contact that is larger than springTolerance is dropped at onset.
@@ -58,8 +67,6 @@ class ModelEvents {
   long slipSwitches() const { return slipSwitches_; }
 
  private:
-  bool springRoots() const { return springs_ && springs_->finiteFriction(); }
-
   const TangentialSpringTerm* springs_;
   StateStore& state_;
   RootSettings settings_;

@@ -41,8 +41,10 @@ class StressControlledModel final : public integrate::OdeSystem {
   const RootSettings& rootSettings() const { return events_.settings(); }
   ToleranceScales& toleranceScales() { return scales_; }
 
-  // The evaluation at y (memoised on the last y).
-  const Evaluation& evaluate(const Real* y);
+  // The evaluation at y (memoised on the last y). With switchFunctions (the root functions ask),
+  // also the stick/slip switch functions, formed in the pass after the solve: right-hand sides do
+  // not need them, and an evaluation memoised without them gets them in a loop of their own.
+  const Evaluation& evaluate(const Real* y, bool switchFunctions = false);
   // What the readers of an evaluation need of the model (the Newton system, the stress breakdown,
   // the sample): valid while the model lives; R as of the latest evaluation.
   ModelView view() const { return {box_, terms_, state_, resistance_, coefficients_}; }
@@ -111,7 +113,7 @@ class StressControlledModel final : public integrate::OdeSystem {
   bool cached(const Real* y) const;
   void rebuildPairList(const std::vector<Vec2>& positions, Real strain);
   // ModelEvaluation.cpp: one evaluation, its steps in order.
-  void computeEvaluation(const Real* y, Evaluation& e);
+  void computeEvaluation(const Real* y, Evaluation& e, bool switchFunctions);
   void readState(const Real* y, Evaluation& e) const;
   // The listed pairs' geometry for these centres and strain (phases not locked).
   void pairGeometryAt(const std::vector<Vec2>& positions, Real strain, std::vector<PairGeometry>& pairs) const;
@@ -119,7 +121,8 @@ class StressControlledModel final : public integrate::OdeSystem {
   void solveVelocities(Evaluation& e);
   void controlStress(Evaluation& e, Real strainStressletXY) const;
   void computeParticleRates(const Real* y, Evaluation& e) const;
-  void computeSpringRates(const Real* y, Evaluation& e) const;
+  void computeSpringRates(const Real* y, Evaluation& e, bool switchFunctions) const;
+  void formSwitchFunctions(const Real* y, Evaluation& e) const;
 
   Scene scene_;
   LeesEdwardsBox box_;
