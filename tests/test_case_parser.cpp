@@ -429,6 +429,49 @@ TEST(CaseSchema, DuplicateOrInconsistentDeclarationsAreLogicErrors) {
   EXPECT_THROW(schema.addSection({.name = "bad name"}), std::logic_error);
 }
 
+// A key moved to another section (ParameterDecl::formerNames): its old name is read as the key,
+// from a file and from --set; both names at once are one key given twice; toIni writes the new
+// name; the docs say what it was.
+Schema schemaWithAMovedKey() {
+  Schema schema = testSchema();
+  ParameterDecl moved{.section = "protocol", .key = "max_steps", .type = ParamType::Integer, .defaultValue = "100",
+                      .min = 1.0, .help = "Step budget"};
+  moved.formerNames = {"contact.max_steps"};
+  schema.add(moved);
+  return schema;
+}
+
+TEST(CaseSchema, AFormerNameIsReadAsTheMovedKey) {
+  const Schema schema = schemaWithAMovedKey();
+  const Case fromFile = parseCaseText(kMinimalCase + "max_steps = 40\n", "cases/x.ini", schema, {});
+  EXPECT_EQ(fromFile.integer("protocol", "max_steps"), 40);
+  EXPECT_EQ(fromFile.source("protocol", "max_steps"), ValueSource::File);
+  const Case fromSet = parseCaseText(kMinimalCase, "cases/x.ini", schema, {"contact.max_steps=7"});
+  EXPECT_EQ(fromSet.integer("protocol", "max_steps"), 7);
+  const std::string ini = fromFile.toIni();
+  EXPECT_CONTAINS(ini, "[protocol]");
+  EXPECT_EQ(parseCaseText(ini, "again.ini", schema, {}).integer("protocol", "max_steps"), 40);
+  const std::string both = inputErrorOf(
+      [&] { parseCaseText(kMinimalCase + "max_steps = 40\n[protocol]\nmax_steps = 50\n", "cases/x.ini", schema, {}); });
+  EXPECT_CONTAINS(both, "[protocol] max_steps: given twice");
+  const std::string bad = inputErrorOf([&] { parseCaseText(kMinimalCase + "max_steps = 0\n", "cases/x.ini", schema, {}); });
+  EXPECT_CONTAINS(bad, "max_steps: expected");
+  EXPECT_CONTAINS(schemaMarkdown(schema), "Step budget (formerly contact.max_steps, still read)");
+  EXPECT_CONTAINS(schemaText(schema), "formerly contact.max_steps, still read");
+}
+
+TEST(CaseSchema, AFormerNameThatIsTakenIsALogicError) {
+  Schema schema = schemaWithAMovedKey();
+  ParameterDecl clash{.section = "protocol", .key = "other", .type = ParamType::Integer, .defaultValue = "1"};
+  clash.formerNames = {"contact.kn"};  // a current key
+  EXPECT_THROW(schema.add(clash), std::logic_error);
+  clash.formerNames = {"contact.max_steps"};  // another key's former name
+  EXPECT_THROW(schema.add(clash), std::logic_error);
+  clash.formerNames = {"no_dot"};
+  EXPECT_THROW(schema.add(clash), std::logic_error);
+  EXPECT_THROW(schema.add({.section = "contact", .key = "max_steps", .type = ParamType::Integer}), std::logic_error);
+}
+
 TEST(CaseSchema, FindAndList) {
   const Schema schema = testSchema();
   ASSERT_NE(schema.find("contact", "kn"), nullptr);

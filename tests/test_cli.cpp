@@ -491,9 +491,9 @@ TEST_F(Cli, ShippedCaseFilesRun) {
 // state, keeps the time series so far, exits with status 3 and leaves no partial file.
 TEST_F(Cli, NumericalFailureWritesDiagnosticAndLastGoodState) {
   const Outcome o = shearjam("run --quiet --set system.particles=32 --set system.area_fraction=0.8 "
-                             "--set integrator.max_steps=40 --out out");
+                             "--set protocol.max_steps=40 --out out");
   EXPECT_EQ(o.status, 3) << o.err;
-  EXPECT_NE(o.err.find("integrator.max_steps"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("protocol.max_steps"), std::string::npos) << o.err;
   const io::Json f = io::parseJson(readFile(path("out") / "failure.json"));
   EXPECT_NE(f.at("error").get<std::string>().find("step budget"), std::string::npos);
   EXPECT_GT(f.at("time").get<double>(), 0);

@@ -91,7 +91,7 @@ TEST(EndToEnd, SameSeedGivesIdenticalResults) {
 TEST(EndToEnd, SlidingFriction) {
   // A step budget, so that a stall fails in seconds (a failure throws).
   const RunOutcome r = runCase({"system.area_fraction=0.82", "effects.friction=0.5", "protocol.stage=1",
-                                "integrator.max_steps=6000"});
+                                "protocol.max_steps=6000"});
   ASSERT_EQ(r.result.stages.size(), 1u);
   const StageResult& s = r.result.stages[0];
   EXPECT_EQ(s.end, StageEnd::Jammed);

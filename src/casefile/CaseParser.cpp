@@ -182,13 +182,15 @@ std::map<std::size_t, Resolved> resolveAssignments(const std::vector<Assignment>
                                                    const Schema& schema, ProblemList& problems) {
   std::map<std::size_t, std::vector<const Assignment*>> fromFile, fromCommandLine;
   for (const Assignment& a : assignments) {
-    if (!schema.findSection(a.section)) {
+    // A key's former name is read as the key (ParameterDecl::formerNames).
+    const auto former = schema.formerParameterIndex(a.section, a.key);
+    if (!former && !schema.findSection(a.section)) {
       // An unknown section in the file was reported once, at its header.
       if (a.fromCommandLine || unknownFileSections.count(a.section) == 0)
         problems.about(a, "[" + a.section + "]: unknown section" + sectionSuggestion(schema, a.section));
       continue;
     }
-    const auto index = schema.parameterIndex(a.section, a.key);
+    const auto index = former ? former : schema.parameterIndex(a.section, a.key);
     if (!index) {
       problems.about(a, label(a.section, a.key) + ": unknown key" + keySuggestion(schema, a.section, a.key));
       continue;

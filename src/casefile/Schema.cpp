@@ -70,8 +70,19 @@ void Schema::add(ParameterDecl parameter) {
                            ": the section must be declared before its parameters");
   checkDeclaration(parameter);
   std::string name = qualifiedName(parameter.section, parameter.key);
-  if (parameterIndex_.count(name) != 0)
-    throw std::logic_error("Schema: [" + parameter.section + "] " + parameter.key + " declared twice");
+  if (parameterIndex_.count(name) != 0 || formerIndex_.count(name) != 0)
+    throw std::logic_error("Schema: [" + parameter.section + "] " + parameter.key +
+                           " declared twice (or as another key's former name)");
+  for (const std::string& former : parameter.formerNames) {
+    const std::size_t dot = former.rfind('.');
+    if (dot == std::string::npos || !isValidSectionName(former.substr(0, dot)) || !isValidKeyName(former.substr(dot + 1)))
+      throw std::logic_error("Schema: [" + parameter.section + "] " + parameter.key + ": former name \"" + former +
+                             "\" is not section.key");
+    if (parameterIndex_.count(former) != 0 || formerIndex_.count(former) != 0 || former == name)
+      throw std::logic_error("Schema: [" + parameter.section + "] " + parameter.key + ": former name " + former +
+                             " is already taken");
+    formerIndex_.emplace(former, parameters_.size());
+  }
   parameterIndex_.emplace(std::move(name), parameters_.size());
   parameters_.push_back(std::move(parameter));
 }
@@ -87,6 +98,13 @@ std::optional<std::size_t> Schema::parameterIndex(std::string_view section, std:
   if (key.find('.') != std::string_view::npos) return std::nullopt;
   const auto it = parameterIndex_.find(qualifiedName(section, key));
   if (it == parameterIndex_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::size_t> Schema::formerParameterIndex(std::string_view section, std::string_view key) const {
+  if (key.find('.') != std::string_view::npos) return std::nullopt;
+  const auto it = formerIndex_.find(qualifiedName(section, key));
+  if (it == formerIndex_.end()) return std::nullopt;
   return it->second;
 }
 

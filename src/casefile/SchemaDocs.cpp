@@ -29,6 +29,12 @@ std::string cell(std::string text) {
 
 std::string code(const std::string& text) { return "`" + text + "`"; }
 
+std::string formerNamesText(const ParameterDecl& p) {
+  std::string names;
+  for (const std::string& n : p.formerNames) names += (names.empty() ? "" : ", ") + n;
+  return "formerly " + names + ", still read";
+}
+
 }  // namespace
 
 std::string schemaText(const Schema& schema) {
@@ -47,6 +53,7 @@ std::string schemaText(const Schema& schema) {
       out << "      default: " << defaultText(*p) << "\n";
       out << "      allowed: " << describeAllowed(*p) << "\n";
       if (!p->help.empty()) out << "      " << p->help << "\n";
+      if (!p->formerNames.empty()) out << "      " << formerNamesText(*p) << "\n";
     }
   }
   return out.str();
@@ -77,7 +84,8 @@ std::string schemaMarkdown(const Schema& schema) {
                                       : p->defaultValue->empty()                ? "(empty)"
                                                                                 : cell(code(*p->defaultValue));
       out << "| " << cell(code(p->key)) << " | " << cell(typeText(*p)) << " | " << cell(p->unit) << " | "
-          << defaultCell << " | " << cell(describeAllowed(*p)) << " | " << cell(p->help) << " |\n";
+          << defaultCell << " | " << cell(describeAllowed(*p)) << " | "
+          << cell(p->formerNames.empty() ? p->help : p->help + " (" + formerNamesText(*p) + ")") << " |\n";
     }
   }
   return out.str();

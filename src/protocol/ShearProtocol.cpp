@@ -147,7 +147,7 @@ StageResult ShearProtocol::startStage(integrate::Stepper& integrator, bool fresh
 integrate::StepResult ShearProtocol::takeStep(integrate::Stepper& integrator, Real tStop, StageResult& r) {
   if (counters().steps >= plan_.maxSteps)
     throw NumericalError("the step budget of " + std::to_string(plan_.maxSteps) +
-                         " integrator steps (integrator.max_steps) is used up at t = " +
+                         " integrator steps (protocol.max_steps) is used up at t = " +
                          std::to_string(position_.time));
   const integrate::StepResult step = integrator.step(tStop);
   ++r.steps;

@@ -57,7 +57,7 @@ RunSetup setupFromCase(const io::Case& c) {
   s.tolerances.position = c.real("integrator", "scale_position");
   s.tolerances.spring = c.real("integrator", "scale_spring");
   s.tolerances.imageShift = c.real("integrator", "scale_image_shift");
-  s.plan.maxSteps = static_cast<long>(c.integer("integrator", "max_steps"));
+  s.plan.maxSteps = static_cast<long>(c.integer("protocol", "max_steps"));
 
   // No stage keys: StagePlan's own programme (a repeated key declares no list default).
   if (const std::vector<Real> stages = c.reals("protocol", "stage"); !stages.empty()) s.plan.stresses = stages;

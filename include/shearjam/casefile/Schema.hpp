@@ -29,6 +29,8 @@ class Schema {
   // Positions in sections() / parameters(); nullopt when not declared.
   std::optional<std::size_t> sectionIndex(std::string_view name) const;
   std::optional<std::size_t> parameterIndex(std::string_view section, std::string_view key) const;
+  // The parameter that section.key was a former name of (ParameterDecl::formerNames), or nullopt.
+  std::optional<std::size_t> formerParameterIndex(std::string_view section, std::string_view key) const;
 
   const std::deque<SectionDecl>& sections() const { return sections_; }
   const std::deque<ParameterDecl>& parameters() const { return parameters_; }
@@ -40,6 +42,7 @@ class Schema {
   std::deque<ParameterDecl> parameters_;
   std::map<std::string, std::size_t, std::less<>> sectionIndex_;
   std::map<std::string, std::size_t, std::less<>> parameterIndex_;  // "section.key"
+  std::map<std::string, std::size_t, std::less<>> formerIndex_;     // former "section.key" -> parameter
 };
 
 }  // namespace shearjam::io

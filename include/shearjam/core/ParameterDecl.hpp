@@ -34,6 +34,9 @@ struct ParameterDecl {
   std::vector<std::string> choices{};  // for ParamType::Choice
   bool repeated = false;               // may appear several times, order kept (stage = 1, stage = -1)
   std::string help{};
+  // Names ("section.key") the key had before it was moved: still read, as this key, so that older
+  // case files and the case stored in an older run folder (which --resume reads) keep working.
+  std::vector<std::string> formerNames{};
 };
 
 // Shorthands for the common declarations.

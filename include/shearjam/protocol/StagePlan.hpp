@@ -34,7 +34,7 @@ struct StagePlan {
   // ... or every this many steps (log-spaced near jamming)
   int sampleSteps = static_cast<int>(stagePlanDefault("output", "sample_steps"));
   // integrator steps allowed in the whole run: more is a failure
-  long maxSteps = static_cast<long>(stagePlanDefault("integrator", "max_steps"));
+  long maxSteps = static_cast<long>(stagePlanDefault("protocol", "max_steps"));
 };
 
 // How a stage ended.
