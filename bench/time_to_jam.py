@@ -9,8 +9,10 @@ by then (evaluations dominate both methods' cost). A run that passes --limit sec
 SIGTERM (the code stops after the current step and writes its summary): its row then gives lower
 bounds, marked '>'.
 
-Writes docs/time_to_jam.tsv (atomically) and prints it.
-Usage: bench/time_to_jam.py [--sizes 250,500,1000] [--phis 0.77,0.80,0.84] [--limit 1800] [--keep DIR]
+Writes docs/time_to_jam.tsv (atomically; the rows of this call replace the file's rows of the same
+N, phi and method, the others are kept) and prints this call's rows.
+Usage: bench/time_to_jam.py [--sizes 250,500,1000] [--phis 0.77,0.80,0.84] [--methods bdf,explicit_euler]
+                            [--limit 1800] [--keep DIR]
 Environment: SHEARJAM (the binary; default build/shearjam).
 """
 import argparse
@@ -48,8 +50,10 @@ def measure(out):
     slow = next((r for r in rows[1:] if abs(float(r["shear_rate"])) < SLOW), None)
     total_factorizations = summary["solver"]["factorizations"]
     wall = summary["wall_seconds"]
+    work = stage.get("work", {})
     result = dict(end=stage["end"], strain=stage["strain"], steps=summary["solver"]["steps"],
-                  factorizations=total_factorizations, wall_s=wall, slow_steps=None, slow_wall_s=None)
+                  factorizations=total_factorizations, wall_s=wall, slow_steps=None, slow_wall_s=None,
+                  events=work.get("events"), steps_per_event=work.get("steps_per_event"))
     if slow:
         result["slow_steps"] = int(slow["steps"])
         result["slow_wall_s"] = wall * int(slow["factorizations"]) / max(total_factorizations, 1)
@@ -66,13 +70,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sizes", default="250,500,1000")
     parser.add_argument("--phis", default="0.77,0.80,0.84")
+    parser.add_argument("--methods", default="bdf,explicit_euler")
     parser.add_argument("--limit", type=float, default=1800, help="seconds per run before SIGTERM")
     parser.add_argument("--keep", default=None)
     parser.add_argument("--docs", default=os.path.join(HERE, "..", "docs"))
     a = parser.parse_args()
     work = a.keep or tempfile.mkdtemp(prefix="time-to-jam-")
     columns = ["N", "phi", "method", "end", "strain", "steps_to_slow", "wall_s_to_slow", "steps_to_jam",
-               "factorizations_to_jam", "wall_s_to_jam"]
+               "factorizations_to_jam", "wall_s_to_jam", "contact_events", "steps_per_event"]
     lines = ["\t".join(columns)]
     ratios = []
     for n in a.sizes.split(","):
@@ -80,7 +85,7 @@ def main():
             base = {"system.particles": n, "system.area_fraction": phi, "system.seed": 1, "protocol.stage": 1,
                     "protocol.max_strain": 5}
             got = {}
-            for method in ["bdf", "explicit_euler"]:
+            for method in a.methods.split(","):
                 r = run(f"{work}/N{n}-phi{phi}-{method}", {**base, "integrator.method": method}, a.limit)
                 got[method] = r
                 cut = r["end"] != "jammed"  # stopped by the limit: the totals are lower bounds
@@ -88,15 +93,26 @@ def main():
                                         cell(r["slow_steps"], False, "%d") if r["slow_steps"] else cell(r["steps"], True, "%d"),
                                         cell(r["slow_wall_s"], False, "%.1f") if r["slow_steps"] else cell(r["wall_s"], True, "%.1f"),
                                         cell(r["steps"], cut, "%d"), cell(r["factorizations"], cut, "%d"),
-                                        cell(r["wall_s"], cut, "%.1f")]))
+                                        cell(r["wall_s"], cut, "%.1f"), cell(r["events"], cut, "%d"),
+                                        cell(r["steps_per_event"], False, "%.3f")]))
                 print(lines[-1], flush=True)
-            b, e = got["bdf"], got["explicit_euler"]
-            if b["end"] == "jammed":
+            b, e = got.get("bdf"), got.get("explicit_euler")
+            if b and e and b["end"] == "jammed":
                 bound = "" if e["end"] == "jammed" else ">"
                 ratios.append(f"N = {n}, phi = {phi}: Euler/BDF steps {bound}{e['steps'] / b['steps']:.1f}, "
                               f"wall {bound}{e['wall_s'] / b['wall_s']:.1f}")
     os.makedirs(a.docs, exist_ok=True)
     path = os.path.join(a.docs, "time_to_jam.tsv")
+    ran = {tuple(line.split("\t")[:3]) for line in lines[1:]}
+    if os.path.exists(path):
+        with open(path) as f:
+            kept = [line.rstrip("\n") for line in f.readlines()[1:] if line.strip()]
+        # Rows from before a column existed get "-" in it.
+        kept = [line + "\t-" * (len(columns) - len(line.split("\t"))) for line in kept]
+        lines += [line for line in kept if tuple(line.split("\t")[:3]) not in ran]
+    order = {"bdf": 0, "explicit_euler": 1}
+    lines[1:] = sorted(lines[1:], key=lambda l: (int(l.split("\t")[0]), float(l.split("\t")[1]),
+                                                 order.get(l.split("\t")[2], 2)))
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(path + ".tmp", path)
