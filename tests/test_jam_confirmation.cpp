@@ -8,6 +8,7 @@
 #include "UserCaseRun.hpp"
 #include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/protocol/JamConfirmation.hpp"
+#include "shearjam/protocol/RecentStrain.hpp"
 #include "shearjam/run/ResultJson.hpp"
 
 namespace shearjam {
@@ -100,6 +101,33 @@ namespace shearjam {
 namespace {
 
 // Two free discs in a sheared box: they move affinely (max|V| = 0) at gdot = sigma = 1.
+// The second reading of the trajectory's rate: the secant over the last two steps. A two-step
+// cycle at rest (the strain +d, -d, +d, h = 4.27 t0, as measured at k_n = 1500) reads zero where
+// the interpolant's derivative reads +-d/h; a steady or decaying flow reads at least its rate at
+// the step's end, so taking the smaller of the two changes nothing there.
+TEST(RecentStrain, TheSecantOverTwoStepsSeesATwoStepCycleStandStill) {
+  RecentStrain r;
+  EXPECT_FALSE(r.twoStepRate());
+  const Real h = 4.27, d = 1.5e-7;
+  for (int k = 0; k < 6; ++k) {
+    r.push(k * h, 0.12 + (k % 2 ? d : 0));
+    if (k < 2) EXPECT_FALSE(r.twoStepRate()) << k;
+  }
+  ASSERT_TRUE(r.twoStepRate());
+  EXPECT_LT(*r.twoStepRate(), 1e-15);          // the cycle's mean rate: 0
+  EXPECT_GT(d / h, 3 * kRateThreshold);        // what a one-step reading gives: above the threshold
+  RecentStrain decay;  // gdot = exp(-t / 10): the secant exceeds the end point's rate
+  Real strain = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const Real t = k * 2.0;
+    strain = 10 * (1 - std::exp(-t / 10));
+    decay.push(t, strain);
+    if (k >= 2) EXPECT_GT(*decay.twoStepRate(), std::exp(-t / 10)) << t;
+  }
+  decay.clear();
+  EXPECT_FALSE(decay.twoStepRate());
+}
+
 TEST(JamRoot, ReadsTheTrajectorysStrainRateWhereTheStepperGivesOne) {
   Scene scene;
   scene.lx = scene.ly = 40;

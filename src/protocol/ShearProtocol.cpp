@@ -126,6 +126,7 @@ StageResult ShearProtocol::startStage(integrate::Stepper& integrator, bool fresh
   roots.maxStageStrain = plan_.maxStageStrain;
   roots.velocityThreshold = plan_.velocityThreshold;
   roots.rateThreshold = plan_.rateThreshold;
+  recentStrain_.clear();
   // A stress change is a discontinuity of the right-hand side: start CVODE afresh at this point.
   if (fresh)
     integrator.initialize(position_.time, position_.state.data());
@@ -192,9 +193,12 @@ bool ShearProtocol::handleStepEvents(integrate::Stepper& integrator, const integ
     const Evaluation& e = model_.evaluate(position_.state.data());
     // The trajectory's own strain rate where the stepper has one, as in the root function.
     trajectoryRate_.resize(static_cast<std::size_t>(model_.size()));
-    const Real shearRate = integrator.trajectoryRate(trajectoryRate_.data())
-                               ? trajectoryRate_[static_cast<std::size_t>(model_.layout().strain())]
-                               : e.shearRate;
+    Real shearRate = integrator.trajectoryRate(trajectoryRate_.data())
+                         ? trajectoryRate_[static_cast<std::size_t>(model_.layout().strain())]
+                         : e.shearRate;
+    // ... or the secant over the last two steps where it is smaller (RecentStrain.hpp).
+    recentStrain_.push(step.t, e.strain);
+    if (const auto twoStep = recentStrain_.twoStepRate()) shearRate = std::min(std::abs(shearRate), *twoStep);
     const bool jammedNow = jammed(e, shearRate, model_.rootSettings());
     if (position_.jam.observe(plan_.jamConfirmationTime, step.t, jammedNow, candidate || jammedNow) ==
         JamConfirmation::Verdict::Confirmed) {

@@ -9,6 +9,7 @@
 #include "shearjam/dynamics/StressControlledModel.hpp"
 #include "shearjam/integrate/IntegratorSettings.hpp"
 #include "shearjam/protocol/JamConfirmation.hpp"
+#include "shearjam/protocol/RecentStrain.hpp"
 #include "shearjam/protocol/Sample.hpp"
 #include "shearjam/protocol/StagePlan.hpp"
 #include "shearjam/protocol/StageWork.hpp"
@@ -150,6 +151,9 @@ class ShearProtocol {
   std::vector<StageResult> finished_;
   const integrate::Stepper* integrator_ = nullptr;  // the one running, for counters
   std::vector<Real> trajectoryRate_;  // the stepper's trajectory rate after a step (scratch)
+  // The strain of the stage's last accepted steps (RecentStrain.hpp). Not in the checkpoint: a run
+  // builds a new protocol at every pause, a resumed one too, so both start it empty there.
+  RecentStrain recentStrain_;
   long pauseEvery_ = 0;
   std::function<bool()> stopRequested_;
   ProtocolStatus status_ = ProtocolStatus::Finished;
