@@ -132,6 +132,10 @@ add_test(NAME Validation.ReportFromASweepAndTheShippedTables
          COMMAND ${CMAKE_SOURCE_DIR}/tests/validation_report_test.sh $<TARGET_FILE:shearjam> ${CMAKE_SOURCE_DIR})
 set_tests_properties(Validation.ReportFromASweepAndTheShippedTables PROPERTIES TIMEOUT 600)
 
+# docs/validation/reloading/README.md's table from its shipped sweep tables.
+add_test(NAME Validation.ReloadingTableFromTheShippedTables
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/reloading_tables_test.sh ${CMAKE_SOURCE_DIR})
+
 # Layers that hold: the build's graph is docs/architecture.md's, and no include leaves it.
 add_test(NAME Architecture.IncludesRespectTheLayers
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/layering_test.py ${CMAKE_SOURCE_DIR})
