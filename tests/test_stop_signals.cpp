@@ -99,14 +99,15 @@ TEST(StopSignals, SigtermsThatArriveInsideMetisReachTheStopHandler) {
     cholesky.analyzePattern(A);
     const char byte = 1;
     if (::write(ready[1], &byte, 1) != 1) ::_exit(12);
+    // Ordering on through the burst (300 ms) and after it, at least ten times however slow the
+    // build (no signal comes after the burst, so the one-second window of repeats does not matter).
     int analyses = 0;
-    // Ordering on after the burst (300 ms), well inside the one-second window of repeats.
     const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(600);
-    while (std::chrono::steady_clock::now() < end) {
+    while (std::chrono::steady_clock::now() < end || analyses < 10) {
       cholesky.analyzePattern(A);
       ++analyses;
     }
-    ::_exit(app::StopSignals::received() != SIGTERM ? 10 : analyses < 10 ? 11 : 0);
+    ::_exit(app::StopSignals::received() != SIGTERM ? 10 : 0);
   }
   ::close(ready[1]);
   char byte = 0;
@@ -130,7 +131,7 @@ TEST(StopSignals, SigtermsThatArriveInsideMetisReachTheStopHandler) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: no SIGTERM reached the handler; 11: METIS too slow to test";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: no SIGTERM reached the handler";
 }
 
 TEST_F(Cli, EachStopSignalStopsGracefullyAndResumesToTheSameResult) {
