@@ -18,9 +18,11 @@ the every-step minimum exists, and the figures say so in their legend.
   fig3  mu = inf sweep: gamma_J^(1), gamma_J^(2) against phi; Z of jammed states, Z_min after the
         reversal and the time-averaged Z of unjammed runs against phi, with Z = 3; sigma_xy/P of the
         first jammed state against phi (Fig. 3).
-  fig4  stressed particles (P_i > <P>) of the first and second jammed states superposed by id, for a
-        run; polar histograms of the contacts between stressed particles (Fig. 4), pooled over the
-        seeds of a sweep for three area fractions (--phi chooses them).
+  fig4  stressed particles (P_i > <P>) of the first and second jammed states and the polar
+        histograms of the contacts between stressed particles (Fig. 4): for a run, its two states
+        superposed; for a sweep folder (or the data folder scripts/jammed_states.py writes from one),
+        per area fraction (--phi chooses them, default up to three) both states' networks of the first
+        seed jammed twice, their superposition, and both states' histograms pooled over the seeds.
   fig5  phi closest to 0.80: gamma_J^(1) and Z of the first jammed state against mu (Fig. 5).
   fig6  mu = 0 sweep: as fig3 a-b, with Z = 4 (Fig. 6).
 
@@ -261,46 +263,56 @@ def stage_end_snapshot(source, stage):
     return os.path.join(folder, names[-1]) if names else None
 
 
-def polar(ax, counts, label):
+def polar(ax, counts, label, colour=None):
     bins = len(counts)
     width = math.pi / bins
     total = max(sum(counts), 1)
     angles = [(k + 0.5) * width for k in range(bins)]
     # Contacts are undirected: each bin also covers its opposite direction.
     ax.bar(angles + [a + math.pi for a in angles], [c / total for c in counts] * 2, width=width, alpha=0.6,
-           label=label)
+           label=label, color=colour)
 
 
-def fig4(source, fig, options):
-    phis = options.phi
-    fig.set_size_inches(10, 5)
-    if os.path.isfile(source):
-        fail(source + ": fig4 needs a run folder or a sweep folder with its runs (summary.json histograms)")
-    if os.path.exists(os.path.join(source, "sweep.tsv")):
-        runs = by_run(sweep_rows(source))
-        pooled = {}
-        for task, stages in runs.items():
-            if not math.isinf(friction_value(stages[0]["friction"])) or not jammed(stages, 0):
-                continue
-            summary = json.load(open(os.path.join(source, "runs", stages[0]["name"], "summary.json")))
-            h = summary["stages"][0].get("orientation_histogram")
-            if h:
-                acc = pooled.setdefault(number(stages[0]["area_fraction"]), [0] * len(h))
-                pooled[number(stages[0]["area_fraction"])] = [x + y for x, y in zip(acc, h)]
-        if not pooled:
-            fail(source + ": no jammed mu = inf run with an orientation histogram")
-        if phis:
-            missing = [p for p in phis if p not in pooled]
-            if missing:
-                fail(source + ": no jammed mu = inf run with an orientation histogram at phi = " +
-                     ", ".join("%g" % p for p in missing))
-            chosen = phis
-        else:
-            chosen = sorted(pooled)[:: max(1, len(pooled) // 3)][:3]
-        for k, phi in enumerate(chosen):
-            polar(fig.add_subplot(1, len(chosen), k + 1, projection="polar"), pooled[phi], r"$\phi$ = %g" % phi)
-            fig.axes[-1].set_title(r"$\phi$ = %g" % phi)
-        return
+def run_histogram(stages, stage, folder):
+    """The orientation histogram of the contacts between stressed particles at the end of stage
+    `stage` of one run: the table's orientation_histogram column, or the run's summary.json in the
+    sweep folder `folder` (older tables); None where neither has it."""
+    text = stages[stage].get("orientation_histogram", "")
+    if text:
+        return [int(x) for x in text.split()]
+    summary = os.path.join(folder, "runs", stages[0]["name"], "summary.json") if folder else ""
+    if not os.path.isfile(summary):
+        return None
+    return json.load(open(summary))["stages"][stage].get("orientation_histogram") or None
+
+
+def pooled_histograms(source, stage):
+    """{phi: histogram} of the contacts between stressed particles in the jammed stage `stage`
+    (0: first, 1: second) of the mu = inf runs, pooled over the seeds."""
+    pooled = {}
+    for stages in by_run(sweep_rows(source)).values():
+        if not math.isinf(friction_value(stages[0]["friction"])) or not jammed(stages, stage):
+            continue
+        h = run_histogram(stages, stage, None if os.path.isfile(source) else source)
+        if h:
+            phi = number(stages[0]["area_fraction"])
+            pooled[phi] = [x + y for x, y in zip(pooled.get(phi, [0] * len(h)), h)]
+    return pooled
+
+
+def draw_stressed(ax, side, layers):
+    """Discs of the stressed particles, wrapped into the box: layers of ({id: (x, y, r)}, colour)."""
+    for particles, colour in layers:
+        for x, y, r in particles.values():
+            ax.add_patch(plt.Circle((x % side, y % side), r, color=colour, lw=0))
+    ax.set_xlim(0, side)
+    ax.set_ylim(0, side)
+    ax.set_aspect("equal")
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def fig4_run(source, fig):
     first, second = stage_end_snapshot(source, 0), stage_end_snapshot(source, 1)
     if not first:
         fail(source + ": no snapshot of a jammed first stage (snapshots/NNNN_stage0_jammed.xyz)")
@@ -324,6 +336,60 @@ def fig4(source, fig, options):
             polar(b, summary["stages"][k]["orientation_histogram"], label)
     b.legend(fontsize=8)
     b.set_title("stressed contacts")
+
+
+def fig4(source, fig, options):
+    """One run: its two states superposed. A sweep folder, or a data folder written by
+    scripts/jammed_states.py: the paper's Fig. 4 for each chosen phi (a column): the stressed
+    particles of the first and of the second jammed state of the first seed jammed twice (a), the
+    two superposed at the second state's positions, purple where stressed in both (b), and the
+    orientations of the contacts between stressed particles in both states, pooled over the seeds (c)."""
+    if os.path.isfile(source):
+        fail(source + ": fig4 needs a run folder, a sweep folder or a jammed-states data folder")
+    if not os.path.exists(os.path.join(source, "sweep.tsv")):
+        fig.set_size_inches(10, 5)
+        return fig4_run(source, fig)
+    import jammed_states  # the networks and overlaps, from run folders or shipped files
+    pooled = [pooled_histograms(source, k) for k in (0, 1)]
+    if not pooled[0]:
+        fail(source + ": no jammed mu = inf run with an orientation histogram")
+    chosen = options.phi or sorted(pooled[0])[:: max(1, len(pooled[0]) // 3)][:3]
+    missing = [p for p in chosen if p not in pooled[0]]
+    if missing:
+        fail(source + ": no jammed mu = inf run with an orientation histogram at phi = " +
+             ", ".join("%g" % p for p in missing))
+    nets = jammed_states.networks(source, chosen)
+    fig.set_size_inches(3.2 * len(chosen), 12.5 if nets else 3.6)
+    rows = 4 if nets else 1
+    for k, phi in enumerate(chosen):
+        if nets:
+            if phi in nets:
+                name, first, second, side = nets[phi]
+                s1 = {i: p[:3] for i, p in first.items() if p[3]}
+                s2 = {i: p[:3] for i, p in second.items() if p[3]}
+                both = {i: second[i][:3] for i in s1.keys() & s2.keys()}
+                only2 = {i: p for i, p in s2.items() if i not in both}
+                only1 = {i: second[i][:3] for i in s1 if i not in both}
+                for row, (layers, title) in enumerate((
+                        ([(s1, "black")], r"$\phi$ = %g: first jammed ($+\sigma'$)" % phi),
+                        ([(s2, "black")], r"second jammed ($-\sigma'$)"),
+                        ([(only1, "tab:blue"), (only2, "tab:red"), (both, "purple")],
+                         "first (blue), second (red), both (purple)"))):
+                    ax = fig.add_subplot(rows, len(chosen), row * len(chosen) + k + 1)
+                    draw_stressed(ax, side, layers)
+                    ax.set_title(title, fontsize=9)
+                fig.axes[-3].set_xlabel(name, fontsize=7)
+            else:
+                ax = fig.add_subplot(rows, len(chosen), k + 1)
+                ax.axis("off")
+                ax.text(0.5, 0.5, r"$\phi$ = %g: no run jammed twice" % phi, ha="center", transform=ax.transAxes)
+        ax = fig.add_subplot(rows, len(chosen), (rows - 1) * len(chosen) + k + 1, projection="polar")
+        for stage, label, colour in ((0, "first", "tab:blue"), (1, "second", "tab:red")):
+            if phi in pooled[stage]:
+                polar(ax, pooled[stage][phi], label, colour)
+        ax.tick_params(labelsize=6)
+        ax.set_title(r"$\phi$ = %g: stressed contacts" % phi, fontsize=9)
+        ax.legend(fontsize=7, loc="lower right")
 
 
 FIGURES = {"fig2": fig2, "fig3": fig3, "fig4": fig4, "fig5": fig5, "fig6": fig6}

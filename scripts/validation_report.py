@@ -5,15 +5,19 @@
 
 DATA holds the campaign's sweeps, each as a sweep folder NAME/ (sweep.tsv and runs/, what
 `shearjam sweep --out DATA/NAME` writes) or as a sweep table sweep_NAME.tsv (a copy of sweep.tsv,
-as shipped in docs/validation/). The names are those of cases/validation_*.ini: mu_inf (Figs. 2,
-3, 4), mu0 (Fig. 6), friction (Fig. 5, pooled with the mu_inf runs).
+as shipped in docs/validation/). The names are those of cases/validation_*.ini: mu_inf (Fig. 3),
+mu0 (Fig. 6), friction (Fig. 5, pooled with the mu_inf runs); and second_jam, the reversal sweep
+of cases/second_jammed_state_N250.ini (Figs. 2 and 4): its sweep folder, or the data folder that
+scripts/jammed_states.py writes from it (docs/validation/second_jam/).
 
-- The tables (scripts/validation_tables.py over every sweep) replace the text between the lines
-  "<!-- begin generated tables -->" and "<!-- end generated tables -->" of the document.
+- The tables of mu_inf, mu0 and friction (scripts/validation_tables.py) replace the text between
+  the lines "<!-- begin generated tables -->" and "<!-- end generated tables -->" of the document;
+  second_jam's tables (its results, the anisotropy of both jammed states and the overlap of their
+  stressed particles) the text between "<!-- begin generated jammed states -->" and
+  "<!-- end generated jammed states -->".
 - Figures, PNG and PDF into the figures folder: fig3 (mu_inf), fig6 (mu0), fig5 (friction and
-  mu_inf pooled) from the tables alone; fig2 (the mu_inf run at phi = 0.77, seed 1) and fig4 (mu_inf
-  pooled at phi = 0.77, 0.82, 0.85) need the run folders, and are left as they are, with a line
-  saying so, where DATA has only tables.
+  mu_inf pooled), fig2 (second_jam's run at phi = 0.77, seed 1) and fig4 (second_jam at phi = 0.77,
+  0.83, 0.85), each from the shipped files as well as from the run folders.
 
 --check writes nothing: exit 1 if the document's tables differ from the data's (its figures are
 not compared). Run with /usr/bin/python3 (Debian's matplotlib).
@@ -30,7 +34,11 @@ sys.path.insert(0, HERE)
 import validation_tables  # noqa: E402
 
 BEGIN, END = "<!-- begin generated tables -->", "<!-- end generated tables -->"
+STATES_BEGIN, STATES_END = "<!-- begin generated jammed states -->", "<!-- end generated jammed states -->"
 ORDER = ["mu_inf", "mu0", "friction"]
+# The reversal sweep of cases/second_jammed_state_N250.ini: its own tables (another protocol and
+# ensemble than mu_inf's, so never pooled with it), Fig. 2 and Fig. 4.
+STATES = "second_jam"
 
 
 def fail(message):
@@ -39,7 +47,8 @@ def fail(message):
 
 
 def find_sweeps(data):
-    """{name: source}: a folder NAME/ with sweep.tsv wins over a table sweep_NAME.tsv."""
+    """{name: source}: a folder NAME/ with sweep.tsv (a sweep folder, or for second_jam the data
+    folder scripts/jammed_states.py writes) wins over a table sweep_NAME.tsv."""
     if not os.path.isdir(data):
         fail(data + ": not a folder")
     found = {}
@@ -56,12 +65,12 @@ def find_sweeps(data):
     return dict(sorted(found.items(), key=lambda kv: (ORDER.index(kv[0]) if kv[0] in ORDER else len(ORDER), kv[0])))
 
 
-def replace_tables(doc_text, tables, doc):
-    if doc_text.count(BEGIN) != 1 or doc_text.count(END) != 1 or doc_text.index(BEGIN) > doc_text.index(END):
-        fail(doc + ": needs one line '" + BEGIN + "' followed by one line '" + END + "'")
-    head, rest = doc_text.split(BEGIN, 1)
-    _, tail = rest.split(END, 1)
-    return head + BEGIN + "\n" + tables + END + tail
+def replace_block(doc_text, tables, doc, begin=BEGIN, end=END):
+    if doc_text.count(begin) != 1 or doc_text.count(end) != 1 or doc_text.index(begin) > doc_text.index(end):
+        fail(doc + ": needs one line '" + begin + "' followed by one line '" + end + "'")
+    head, rest = doc_text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    return head + begin + "\n" + tables + end + tail
 
 
 def pooled_table(sources, folder):
@@ -90,10 +99,14 @@ def figure(name, source, prefix, *extra):
 
 
 def reversal_run(folder):
-    """The run folder of the mu_inf sweep at phi = 0.77, seed 1 (the paper's Fig. 2 case)."""
-    runs = os.path.join(folder, "runs")
-    names = sorted(n for n in os.listdir(runs) if "_phi0.77_" in n and n.endswith("_seed1")) if os.path.isdir(runs) else []
-    return os.path.join(runs, names[0]) if names else None
+    """The run of a reversal sweep at phi = 0.77, seed 1 (the paper's Fig. 2 case): its run folder,
+    or the copy of its time series in a shipped data folder (fig2/NAME/)."""
+    for sub in ("runs", "fig2"):
+        runs = os.path.join(folder, sub)
+        names = sorted(n for n in os.listdir(runs) if "_phi0.77_" in n and n.endswith("_seed1")) if os.path.isdir(runs) else []
+        if names:
+            return os.path.join(runs, names[0])
+    return None
 
 
 def figures(sweeps, out):
@@ -107,22 +120,18 @@ def figures(sweeps, out):
         with tempfile.TemporaryDirectory() as pool:
             sources = [sweeps["friction"]] + ([mu_inf] if mu_inf else [])
             figure("fig5", pooled_table(sources, pool), os.path.join(out, "fig5"))
-    if not mu_inf:
+    states = sweeps.get(STATES)
+    if not states:
+        print("fig2, fig4: no %s sweep; left as they are" % STATES)
         return
-    if os.path.isfile(mu_inf):
-        print("fig2, fig4: %s is a table without run folders; the figures are left as they are" % mu_inf)
-        return
-    run = reversal_run(mu_inf)
+    run = reversal_run(states)
     if run:
         figure("fig2", run, os.path.join(out, "fig2"))
     else:
-        print("fig2: no run at phi = 0.77, seed 1 in %s; left as it is" % mu_inf)
-    phis = validation_tables.histograms(*validation_tables.load([mu_inf]))[0]
-    chosen = [p for p in (0.77, 0.82, 0.85) if p in phis] or sorted(phis)[:3]
-    if chosen:
-        figure("fig4", mu_inf, os.path.join(out, "fig4"), "--phi", *["%g" % p for p in chosen])
-    else:
-        print("fig4: no jammed mu = inf run in %s; left as it is" % mu_inf)
+        print("fig2: no run at phi = 0.77, seed 1 in %s; left as it is" % states)
+    phis = validation_tables.pooled_histograms(states, 0)
+    chosen = [p for p in (0.77, 0.83, 0.85) if p in phis] or sorted(phis)[:3]
+    figure("fig4", states, os.path.join(out, "fig4"), "--phi", *["%g" % p for p in chosen])
 
 
 def main():
@@ -134,11 +143,15 @@ def main():
     args = parser.parse_args()
     sweeps = find_sweeps(args.data)
     print("sweeps: " + ", ".join("%s (%s)" % kv for kv in sweeps.items()))
-    tables = validation_tables.tables(list(sweeps.values()))
+    tables = validation_tables.tables([v for k, v in sweeps.items() if k != STATES])
     if not os.path.isfile(args.doc):
         fail(args.doc + ": no such file")
     text = open(args.doc).read()
-    new = replace_tables(text, tables, args.doc)
+    new = replace_block(text, tables, args.doc)
+    if STATES in sweeps:
+        states = (validation_tables.results_table(validation_tables.load([sweeps[STATES]])[0]) + "\n\n" +
+                  validation_tables.jammed_states_table(sweeps[STATES]))
+        new = replace_block(new, states, args.doc, STATES_BEGIN, STATES_END)
     if args.check:
         if new != text:
             sys.stderr.write("validation_report.py: %s: its tables differ from those of %s; regenerate with\n"

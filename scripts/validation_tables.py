@@ -29,8 +29,9 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from figures import (at_rest, by_run, friction_value, jammed, mean_se, number, sweep_rows,  # noqa: E402
-                     zmin_every_step, zmin_fixed_interval)
+from figures import (at_rest, by_run, friction_value, jammed, mean_se, number, pooled_histograms,  # noqa: E402
+                     run_histogram, sweep_rows, zmin_every_step, zmin_fixed_interval)
+import jammed_states  # noqa: E402
 
 Z95 = 1.959963984540054  # the 0.975 quantile of the standard normal distribution
 
@@ -134,24 +135,27 @@ def results_table(runs):
 
 
 def histograms(runs, folder):
-    """{phi: pooled histogram} of the first jammed states at mu = inf, and the sources without them."""
+    """{phi: pooled histogram} of the first jammed states at mu = inf, and the runs without one."""
     pooled, lacking = {}, set()
     for name, stages in runs.items():
         if not (0 in stages and jammed(stages, 0) and math.isinf(friction_value(stages[0]["friction"]))):
             continue
-        text = stages[0].get("orientation_histogram", "")
-        if text:
-            h = [int(x) for x in text.split()]
-        elif folder[name]:
-            summary = json.load(open(os.path.join(folder[name], "runs", name, "summary.json")))
-            h = summary["stages"][0].get("orientation_histogram") or []
-        else:
+        h = run_histogram(stages, 0, folder[name])
+        if not h:
             lacking.add(name)
             continue
         phi = number(stages[0]["area_fraction"])
-        acc = pooled.setdefault(phi, [0] * len(h))
-        pooled[phi] = [x + y for x, y in zip(acc, h)]
+        pooled[phi] = [x + y for x, y in zip(pooled.get(phi, [0] * len(h)), h)]
     return pooled, lacking
+
+
+def anisotropy(h):
+    """|<exp(2 i theta)>| of a histogram over [0, pi) (0: isotropic, 1: all along one axis) and the
+    axis it points along, in degrees."""
+    bins, n = len(h), sum(h)
+    # Bin k covers [k, k+1) pi / bins of [0, pi): its centre's angle, doubled.
+    z = sum(c * cmath.exp(2j * math.pi * (k + 0.5) / bins) for k, c in enumerate(h)) / n
+    return abs(z), math.degrees(cmath.phase(z)) / 2 % 180
 
 
 def anisotropy_table(runs, folder):
@@ -166,13 +170,10 @@ def anisotropy_table(runs, folder):
         out += ["| phi (mu = inf) | jammed runs pooled | stressed contacts | anisotropy abs<exp(2i theta)> "
                 "| axis (degrees) |", "|---|---:|---:|---:|---:|"]
         for phi, h in sorted(pooled.items()):
-            n = sum(h)
-            if n == 0:
+            if sum(h) == 0:
                 continue
-            bins = len(h)
-            # Bin k covers [k, k+1) pi / bins of [0, pi): its centre's angle, doubled.
-            z = sum(c * cmath.exp(2j * math.pi * (k + 0.5) / bins) for k, c in enumerate(h)) / n
-            out.append(f"| {phi:.2f} | {counts[phi]} | {n} | {abs(z):.3f} | {math.degrees(cmath.phase(z)) / 2 % 180:.0f} |")
+            a, axis = anisotropy(h)
+            out.append(f"| {phi:.2f} | {counts[phi]} | {sum(h)} | {a:.3f} | {axis:.0f} |")
     if lacking:
         if out:
             out.append("")
@@ -180,6 +181,35 @@ def anisotropy_table(runs, folder):
                    "given (older sweep tables carry no orientation_histogram column; the run folders' "
                    "summary.json files have them).")
     return "\n".join(out)
+
+
+def jammed_states_table(source):
+    """Per area fraction of a reversal sweep at mu = inf: the anisotropy of the contacts between
+    stressed particles in the first and the second jammed state (pooled over the runs jammed in
+    that stage) and how many of the first state's stressed particles are stressed in the second
+    (runs jammed in both), against the fraction a random choice of the second set would give."""
+    first, second = pooled_histograms(source, 0), pooled_histograms(source, 1)
+    rows = {}
+    for r in jammed_states.overlaps(source):
+        rows.setdefault(number(r["area_fraction"]), []).append(r)
+    out = ["| phi (mu = inf) | anisotropy, first jammed (runs; axis) | anisotropy, second jammed (runs; axis) "
+           "| first state's stressed particles stressed in the second | at random |",
+           "|---|---|---|---|---|"]
+    runs = by_run(sweep_rows(source))
+    for phi in sorted(set(first) | set(second)):
+        cells = []
+        for stage, pooled in ((0, first), (1, second)):
+            n = sum(1 for s in runs.values() if number(s[0]["area_fraction"]) == phi and jammed(s, stage))
+            if phi in pooled and sum(pooled[phi]):
+                a, axis = anisotropy(pooled[phi])
+                cells.append(f"{a:.3f} ({n}; {axis:.0f})")
+            else:
+                cells.append("-")
+        members = rows.get(phi, [])
+        both = cell([number(r["both_over_first"]) for r in members])
+        chance = cell([number(r["chance"]) for r in members])
+        out.append(f"| {phi:.2f} | {cells[0]} | {cells[1]} | {both} | {chance} |")
+    return "\n".join(out) + "\n"
 
 
 def tables(sources):

@@ -5,7 +5,10 @@
 #     sweep) it rewrites a document's tables (run counts, Wilson intervals, the fixed-interval
 #     Z_min, the zero-stress stages at rest) and draws Figs. 2-5, and --check then holds and fails
 #     once a cell is changed;
-#  3. the scripts read older tables' rows (a zero-stress stage marked jammed) as at rest.
+#  3. the same reversal sweep as second_jam (Figs. 2 and 4, the tables of both jammed states):
+#     scripts/jammed_states.py ships its small data folder, and the report from that folder gives
+#     the same tables and the same Figs. 2 and 4, pixel for pixel, as from the run folders;
+#  4. the scripts read older tables' rows (a zero-stress stage marked jammed) as at rest.
 # Usage: tests/validation_report_test.sh SHEARJAM_BINARY SOURCE_DIR
 set -euo pipefail
 BIN=$1; SRC=$2
@@ -37,7 +40,8 @@ set = protocol.max_strain=0.05
 INI
 "$BIN" sweep "$WORK/mu_inf.ini" --out "$WORK/data/mu_inf" --jobs 2 2>/dev/null
 "$BIN" sweep "$WORK/friction.ini" --out "$WORK/data/friction" --jobs 2 2>/dev/null
-printf '# Doc\n\n<!-- begin generated tables -->\nstale\n<!-- end generated tables -->\n\nkept\n' > "$WORK/doc.md"
+ln -s "$WORK/data/mu_inf" "$WORK/data/second_jam"
+printf '# Doc\n\n<!-- begin generated tables -->\nstale\n<!-- end generated tables -->\n\nkept\n<!-- begin generated jammed states -->\nstale\n<!-- end generated jammed states -->\n' > "$WORK/doc.md"
 "$PY" "$SRC/scripts/validation_report.py" "$WORK/data" --doc "$WORK/doc.md" --figures "$WORK/figs" > "$WORK/out.txt"
 doc=$(cat "$WORK/doc.md")
 grep -q "stale" <<< "$doc" && fail "the old tables were not replaced"
@@ -54,6 +58,24 @@ grep -q "| phi (mu = inf) | jammed runs pooled |" <<< "$doc" || fail "no anisotr
 for f in fig2 fig3 fig4 fig5; do
   for ext in png pdf; do [[ -s "$WORK/figs/$f.$ext" ]] || fail "no $f.$ext"; done
 done
+states=$(sed -n '/begin generated jammed states/,/end generated jammed states/p' "$WORK/doc.md")
+grep -q "| phi (mu = inf) | anisotropy, first jammed (runs; axis) |" <<< "$states" || fail "no table of both jammed states"
+grep -q "^| 0.86 | [0-9.]* (2; [0-9]*) | [0-9.]* (2; [0-9]*) | [0-9.]* ± [0-9.]* (2) |" <<< "$states" ||
+  fail "no anisotropy of both states and overlap over the 2 runs at phi = 0.86:"$'\n'"$states"
+
+mkdir -p "$WORK/shipped"
+cp "$WORK/data/mu_inf/sweep.tsv" "$WORK/shipped/sweep_mu_inf.tsv"
+cp "$WORK/data/friction/sweep.tsv" "$WORK/shipped/sweep_friction.tsv"
+"$PY" "$SRC/scripts/jammed_states.py" "$WORK/data/second_jam" --out "$WORK/shipped/second_jam" --phi 0.77 0.86 > /dev/null
+[[ -d "$WORK/shipped/second_jam/runs" ]] && fail "the shipped data folder holds run folders"
+ls "$WORK/shipped/second_jam/networks/"*phi0.86*.tsv > /dev/null || fail "no network file at phi = 0.86"
+cp "$WORK/doc.md" "$WORK/doc_shipped.md"
+"$PY" "$SRC/scripts/validation_report.py" "$WORK/shipped" --doc "$WORK/doc_shipped.md" --figures "$WORK/figs_shipped" > /dev/null
+cmp -s "$WORK/doc.md" "$WORK/doc_shipped.md" || fail "the shipped data give other tables: $(diff "$WORK/doc.md" "$WORK/doc_shipped.md")"
+for f in fig2 fig4; do
+  cmp -s "$WORK/figs/$f.png" "$WORK/figs_shipped/$f.png" || fail "$f from the shipped data differs from $f from the runs"
+done
+
 "$PY" "$SRC/scripts/validation_report.py" "$WORK/data" --doc "$WORK/doc.md" --check > /dev/null
 sed -i 's/^| inf | 0.86 | 2 |/| inf | 0.86 | 3 |/' "$WORK/doc.md"
 if "$PY" "$SRC/scripts/validation_report.py" "$WORK/data" --doc "$WORK/doc.md" --check 2> "$WORK/err"; then
