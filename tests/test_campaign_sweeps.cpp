@@ -30,11 +30,13 @@ void expectPaperProtocol(const io::Case& c) {
   EXPECT_TRUE(std::isinf(*c.offOrRealOrInfinity("effects", "friction")));
 }
 
-TEST(CampaignSweeps, PhiSjAgainstNExpandsToThePromisedRuns) {
+TEST(CampaignSweeps, ExpandToThePromisedRuns) {
   const std::set<std::string> all{"0.74", "0.75", "0.76", "0.77", "0.78", "0.80"};
   for (const Expected& e : {Expected{"phi_sj_N250.ini", 60, {"250"}, all, 10}, Expected{"phi_sj_N500.ini", 60, {"500"}, all, 10},
                             Expected{"phi_sj_N1000_threshold.ini", 8, {"1000"}, {"0.76", "0.77"}, 4},
-                            Expected{"phi_sj_N1000.ini", 60, {"1000"}, all, 10}}) {
+                            Expected{"phi_sj_N1000.ini", 60, {"1000"}, all, 10},
+                            // Fig. 4 and the denser half of Fig. 3 (the second jammed state).
+                            Expected{"second_jammed_state_N250.ini", 60, {"250"}, {"0.77", "0.82", "0.83", "0.84", "0.85", "0.86"}, 10}}) {
     SCOPED_TRACE(e.file);
     const std::vector<app::SweepTask> tasks = app::expandSweep(sourceDir() / "cases" / e.file);
     ASSERT_EQ(tasks.size(), e.runs);
