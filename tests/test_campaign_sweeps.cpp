@@ -24,10 +24,14 @@ struct Expected {
   int seeds;
 };
 
-void expectPaperProtocol(const io::Case& c) {
+void expectPaperProtocol(const io::Case& c, bool frictionless = false) {
   EXPECT_EQ(c.reals("protocol", "stage"), (std::vector<double>{1, -1, 0}));
   EXPECT_EQ(c.real("protocol", "max_strain"), 5);
-  EXPECT_TRUE(std::isinf(*c.offOrRealOrInfinity("effects", "friction")));
+  if (frictionless) {
+    EXPECT_FALSE(c.offOrRealOrInfinity("effects", "friction").has_value());  // off: no springs at all
+  } else {
+    EXPECT_TRUE(std::isinf(*c.offOrRealOrInfinity("effects", "friction")));
+  }
 }
 
 TEST(CampaignSweeps, ExpandToThePromisedRuns) {
@@ -53,6 +57,19 @@ TEST(CampaignSweeps, ExpandToThePromisedRuns) {
     EXPECT_EQ(phi, e.areaFractions);
     EXPECT_EQ(static_cast<int>(seeds.size()), e.seeds);
   }
+}
+
+TEST(CampaignSweeps, FrictionlessGridBelowIsotropicJamming) {
+  const std::vector<app::SweepTask> tasks = app::expandSweep(sourceDir() / "cases" / "frictionless_fine_N250.ini");
+  ASSERT_EQ(tasks.size(), 70u);  // 7 area fractions x 10 seeds
+  std::set<std::string> phi;
+  for (const app::SweepTask& t : tasks) {
+    phi.insert(t.areaFraction);
+    const io::Case c = io::parseCaseText(t.caseText, t.name, app::caseSchema());
+    expectPaperProtocol(c, true);
+    EXPECT_EQ(c.integer("system", "particles"), 250);
+  }
+  EXPECT_EQ(phi, (std::set<std::string>{"0.82", "0.83", "0.835", "0.84", "0.845", "0.85", "0.855"}));
 }
 
 TEST(CampaignSweeps, StiffnessStudyScalesTheEngagementRamp) {
