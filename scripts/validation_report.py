@@ -12,12 +12,14 @@ scripts/jammed_states.py writes from it (docs/validation/second_jam/).
 
 - The tables of mu_inf, mu0 and friction (scripts/validation_tables.py) replace the text between
   the lines "<!-- begin generated tables -->" and "<!-- end generated tables -->" of the document;
-  second_jam's tables (its results, the anisotropy of both jammed states and the overlap of their
+  second_jam's (its results, the anisotropy of both jammed states and the overlap of their
   stressed particles) the text between "<!-- begin generated jammed states -->" and
-  "<!-- end generated jammed states -->".
-- Figures, PNG and PDF into the figures folder: fig3 (mu_inf), fig6 (mu0), fig5 (friction and
-  mu_inf pooled), fig2 (second_jam's run at phi = 0.77, seed 1) and fig4 (second_jam at phi = 0.77,
-  0.83, 0.85), each from the shipped files as well as from the run folders.
+  "<!-- end generated jammed states -->"; frictionless's (cases/frictionless_fine_N250.ini) that
+  of "<!-- begin generated frictionless -->" and its end line.
+- Figures, PNG and PDF into the figures folder: fig3 (mu_inf), fig6 (frictionless, else mu0), fig5
+  (friction and mu_inf pooled), fig2 (second_jam's run at phi = 0.77, seed 1) and fig4
+  (second_jam at phi = 0.77, 0.83, 0.85), each from the shipped files as well as from the run
+  folders.
 
 --check writes nothing: exit 1 if the document's tables differ from the data's (its figures are
 not compared). Run with /usr/bin/python3 (Debian's matplotlib).
@@ -33,12 +35,18 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import validation_tables  # noqa: E402
 
-BEGIN, END = "<!-- begin generated tables -->", "<!-- end generated tables -->"
-STATES_BEGIN, STATES_END = "<!-- begin generated jammed states -->", "<!-- end generated jammed states -->"
 ORDER = ["mu_inf", "mu0", "friction"]
-# The reversal sweep of cases/second_jammed_state_N250.ini: its own tables (another protocol and
-# ensemble than mu_inf's, so never pooled with it), Fig. 2 and Fig. 4.
-STATES = "second_jam"
+# The reversal sweeps run with the paper's protocol (gamma_max = 5, +1, -1, 0), each with its own
+# tables (other ensembles than the first campaign's, so never pooled with it):
+# cases/second_jammed_state_N250.ini (Figs. 2 and 4) and cases/frictionless_fine_N250.ini (Fig. 6).
+STATES, FRICTIONLESS = "second_jam", "frictionless"
+# {block name: the sweeps whose tables fill it}, between "<!-- begin generated NAME -->" and
+# "<!-- end generated NAME -->".
+BLOCKS = {"tables": ORDER, "jammed states": [STATES], "frictionless": [FRICTIONLESS]}
+
+
+def markers(block):
+    return "<!-- begin generated %s -->" % block, "<!-- end generated %s -->" % block
 
 
 def fail(message):
@@ -62,10 +70,26 @@ def find_sweeps(data):
             found[entry] = path
     if not found:
         fail(data + ": no sweep folder (NAME/sweep.tsv) and no sweep table (sweep_NAME.tsv)")
-    return dict(sorted(found.items(), key=lambda kv: (ORDER.index(kv[0]) if kv[0] in ORDER else len(ORDER), kv[0])))
+    known = [name for names in BLOCKS.values() for name in names]
+    unknown = sorted(set(found) - set(known))
+    if unknown:
+        fail(data + ": sweeps of no table block: " + ", ".join(unknown) + " (known: " + ", ".join(known) + ")")
+    return dict(sorted(found.items(), key=lambda kv: known.index(kv[0])))
 
 
-def replace_block(doc_text, tables, doc, begin=BEGIN, end=END):
+def block_tables(block, sources):
+    """The markdown of one block: the results table, and for the second jammed state the
+    anisotropy of both states and the overlap of their stressed particles."""
+    if block == "tables":
+        return validation_tables.tables(sources)
+    text = validation_tables.results_table(validation_tables.load(sources)[0]) + "\n"
+    if block == "jammed states":
+        text += "\n" + validation_tables.jammed_states_table(sources[0])
+    return text
+
+
+def replace_block(doc_text, tables, doc, block):
+    begin, end = markers(block)
     if doc_text.count(begin) != 1 or doc_text.count(end) != 1 or doc_text.index(begin) > doc_text.index(end):
         fail(doc + ": needs one line '" + begin + "' followed by one line '" + end + "'")
     head, rest = doc_text.split(begin, 1)
@@ -114,8 +138,8 @@ def figures(sweeps, out):
     mu_inf = sweeps.get("mu_inf")
     if mu_inf:
         figure("fig3", mu_inf, os.path.join(out, "fig3"))
-    if sweeps.get("mu0"):
-        figure("fig6", sweeps["mu0"], os.path.join(out, "fig6"))
+    if sweeps.get(FRICTIONLESS) or sweeps.get("mu0"):
+        figure("fig6", sweeps.get(FRICTIONLESS) or sweeps["mu0"], os.path.join(out, "fig6"))
     if sweeps.get("friction"):
         with tempfile.TemporaryDirectory() as pool:
             sources = [sweeps["friction"]] + ([mu_inf] if mu_inf else [])
@@ -143,15 +167,15 @@ def main():
     args = parser.parse_args()
     sweeps = find_sweeps(args.data)
     print("sweeps: " + ", ".join("%s (%s)" % kv for kv in sweeps.items()))
-    tables = validation_tables.tables([v for k, v in sweeps.items() if k != STATES])
     if not os.path.isfile(args.doc):
         fail(args.doc + ": no such file")
-    text = open(args.doc).read()
-    new = replace_block(text, tables, args.doc)
-    if STATES in sweeps:
-        states = (validation_tables.results_table(validation_tables.load([sweeps[STATES]])[0]) + "\n\n" +
-                  validation_tables.jammed_states_table(sweeps[STATES]))
-        new = replace_block(new, states, args.doc, STATES_BEGIN, STATES_END)
+    text = new = open(args.doc).read()
+    for block, names in BLOCKS.items():
+        sources = [sweeps[n] for n in names if n in sweeps]
+        if sources:
+            new = replace_block(new, block_tables(block, sources), args.doc, block)
+        elif markers(block)[0] in new:
+            print("%s: no %s sweep in %s; its tables are left as they are" % (block, "/".join(names), args.data))
     if args.check:
         if new != text:
             sys.stderr.write("validation_report.py: %s: its tables differ from those of %s; regenerate with\n"

@@ -46,6 +46,11 @@ def wilson(k, n, z=Z95):
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+def phi_text(phi):
+    """Two decimals, as the paper writes area fractions; three where the grid is finer (0.835)."""
+    return f"{phi:.2f}" if abs(round(phi, 2) - phi) < 1e-9 else f"{phi:.3f}"
+
+
 def fraction_cell(k, n):
     if n == 0:
         return "0/0"
@@ -109,7 +114,7 @@ def results_table(runs):
         reversed_ = [s for s in jam if 1 in s]
         iso = 4 if mu == 0 else 3
         overlap = max(number(r["max_overlap"]) for s in members for r in s.values())
-        row = (f"| {'inf' if math.isinf(mu) else f'{mu:g}'} | {phi:.2f} | {len(members)} "
+        row = (f"| {'inf' if math.isinf(mu) else f'{mu:g}'} | {phi_text(phi)} | {len(members)} "
                f"| {fraction_cell(len(jam), len(members))} "
                f"| {strain_cell([abs(number(s[0]['strain'])) for s in jam])} "
                f"| {cell([number(s[0]['Z']) for s in jam])} "
@@ -173,7 +178,7 @@ def anisotropy_table(runs, folder):
             if sum(h) == 0:
                 continue
             a, axis = anisotropy(h)
-            out.append(f"| {phi:.2f} | {counts[phi]} | {sum(h)} | {a:.3f} | {axis:.0f} |")
+            out.append(f"| {phi_text(phi)} | {counts[phi]} | {sum(h)} | {a:.3f} | {axis:.0f} |")
     if lacking:
         if out:
             out.append("")
@@ -208,7 +213,7 @@ def jammed_states_table(source):
         members = rows.get(phi, [])
         both = cell([number(r["both_over_first"]) for r in members])
         chance = cell([number(r["chance"]) for r in members])
-        out.append(f"| {phi:.2f} | {cells[0]} | {cells[1]} | {both} | {chance} |")
+        out.append(f"| {phi_text(phi)} | {cells[0]} | {cells[1]} | {both} | {chance} |")
     return "\n".join(out) + "\n"
 
 

@@ -38,10 +38,20 @@ seed = 1
 set = protocol.stage=1
 set = protocol.max_strain=0.05
 INI
+cat > "$WORK/frictionless.ini" <<'INI'
+[sweep]
+case =
+particles = 16
+area_fraction = 0.86
+friction = off
+seed = 1
+set = protocol.max_strain=0.3
+INI
 "$BIN" sweep "$WORK/mu_inf.ini" --out "$WORK/data/mu_inf" --jobs 2 2>/dev/null
+"$BIN" sweep "$WORK/frictionless.ini" --out "$WORK/data/frictionless" --jobs 2 2>/dev/null
 "$BIN" sweep "$WORK/friction.ini" --out "$WORK/data/friction" --jobs 2 2>/dev/null
 ln -s "$WORK/data/mu_inf" "$WORK/data/second_jam"
-printf '# Doc\n\n<!-- begin generated tables -->\nstale\n<!-- end generated tables -->\n\nkept\n<!-- begin generated jammed states -->\nstale\n<!-- end generated jammed states -->\n' > "$WORK/doc.md"
+printf '# Doc\n\n<!-- begin generated tables -->\nstale\n<!-- end generated tables -->\n\nkept\n<!-- begin generated jammed states -->\nstale\n<!-- end generated jammed states -->\n<!-- begin generated frictionless -->\nstale\n<!-- end generated frictionless -->\n' > "$WORK/doc.md"
 "$PY" "$SRC/scripts/validation_report.py" "$WORK/data" --doc "$WORK/doc.md" --figures "$WORK/figs" > "$WORK/out.txt"
 doc=$(cat "$WORK/doc.md")
 grep -q "stale" <<< "$doc" && fail "the old tables were not replaced"
@@ -54,8 +64,12 @@ grep -q "not in data" <<< "$row" && fail "the fixed-interval Z_min of a new swee
 grep -q "Fixed strain interval of Z_min: 0.01." <<< "$doc" || fail "the Z_min interval is not stated"
 grep -q "sigma = 0 stages at rest" <<< "$doc" || fail "no column for the zero-stress stages"
 grep -q "^| 0.5 | 0.80 | 1 |" <<< "$doc" || fail "no row for the friction sweep"
+frictionless=$(sed -n '/begin generated frictionless/,/end generated frictionless/p' "$WORK/doc.md")
+grep -q "^| 0 | 0.86 | 1 |" <<< "$frictionless" || fail "no frictionless block:"$'\n'"$frictionless"
+grep -q "^| 0 | 0.86 |" <<< "$(sed -n '/begin generated tables/,/end generated tables/p' "$WORK/doc.md")" &&
+  fail "the frictionless sweep was pooled into the first campaign's table"
 grep -q "| phi (mu = inf) | jammed runs pooled |" <<< "$doc" || fail "no anisotropy table from the run folders"
-for f in fig2 fig3 fig4 fig5; do
+for f in fig2 fig3 fig4 fig5 fig6; do
   for ext in png pdf; do [[ -s "$WORK/figs/$f.$ext" ]] || fail "no $f.$ext"; done
 done
 states=$(sed -n '/begin generated jammed states/,/end generated jammed states/p' "$WORK/doc.md")
@@ -66,13 +80,14 @@ grep -q "^| 0.86 | [0-9.]* (2; [0-9]*) | [0-9.]* (2; [0-9]*) | [0-9.]* ± [0-9.]
 mkdir -p "$WORK/shipped"
 cp "$WORK/data/mu_inf/sweep.tsv" "$WORK/shipped/sweep_mu_inf.tsv"
 cp "$WORK/data/friction/sweep.tsv" "$WORK/shipped/sweep_friction.tsv"
+cp "$WORK/data/frictionless/sweep.tsv" "$WORK/shipped/sweep_frictionless.tsv"
 "$PY" "$SRC/scripts/jammed_states.py" "$WORK/data/second_jam" --out "$WORK/shipped/second_jam" --phi 0.77 0.86 > /dev/null
 [[ -d "$WORK/shipped/second_jam/runs" ]] && fail "the shipped data folder holds run folders"
 ls "$WORK/shipped/second_jam/networks/"*phi0.86*.tsv > /dev/null || fail "no network file at phi = 0.86"
 cp "$WORK/doc.md" "$WORK/doc_shipped.md"
 "$PY" "$SRC/scripts/validation_report.py" "$WORK/shipped" --doc "$WORK/doc_shipped.md" --figures "$WORK/figs_shipped" > /dev/null
 cmp -s "$WORK/doc.md" "$WORK/doc_shipped.md" || fail "the shipped data give other tables: $(diff "$WORK/doc.md" "$WORK/doc_shipped.md")"
-for f in fig2 fig4; do
+for f in fig2 fig4 fig6; do
   cmp -s "$WORK/figs/$f.png" "$WORK/figs_shipped/$f.png" || fail "$f from the shipped data differs from $f from the runs"
 done
 
