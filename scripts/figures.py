@@ -408,7 +408,9 @@ def main():
     fig = plt.figure(figsize=(7, 8) if args.figure == "fig2" else (9, 4), constrained_layout=True)
     FIGURES[args.figure](args.source, fig, args)  # each figure reads the options it has
     for ext in ("png", "pdf"):
-        fig.savefig(args.out + "." + ext, dpi=150)
+        # No creation date in the PDF: the same data give the same file, so redrawn figures do not
+        # show up as changes.
+        fig.savefig(args.out + "." + ext, dpi=150, metadata={"CreationDate": None} if ext == "pdf" else None)
     print("wrote %s.png and %s.pdf" % (args.out, args.out))
 
 
