@@ -72,6 +72,21 @@ TEST(CampaignSweeps, FrictionlessGridBelowIsotropicJamming) {
   EXPECT_EQ(phi, (std::set<std::string>{"0.82", "0.83", "0.835", "0.84", "0.845", "0.85", "0.855"}));
 }
 
+TEST(CampaignSweeps, FrictionToThePapersStrainCap) {
+  const std::vector<app::SweepTask> tasks = app::expandSweep(sourceDir() / "cases" / "friction_gamma5_N250.ini");
+  ASSERT_EQ(tasks.size(), 16u);  // mu = 0.5 and 0.2 x 8 seeds
+  std::set<double> mu;
+  for (const app::SweepTask& t : tasks) {
+    const io::Case c = io::parseCaseText(t.caseText, t.name, app::caseSchema());
+    EXPECT_EQ(c.reals("protocol", "stage"), (std::vector<double>{1}));  // Fig. 5 reads the first stage only
+    EXPECT_EQ(c.real("protocol", "max_strain"), 5);
+    EXPECT_EQ(c.integer("system", "particles"), 250);
+    EXPECT_EQ(c.real("system", "area_fraction"), 0.80);
+    mu.insert(*c.offOrRealOrInfinity("effects", "friction"));
+  }
+  EXPECT_EQ(mu, (std::set<double>{0.2, 0.5}));
+}
+
 TEST(CampaignSweeps, StiffnessStudyScalesTheEngagementRamp) {
   const double defaultProduct = 150 * 2e-4;  // the defaults: k_n = 150, engagement over 2e-4 a
   for (const double kn : {150.0, 500.0, 1500.0}) {
