@@ -23,7 +23,8 @@ the every-step minimum exists, and the figures say so in their legend.
         superposed; for a sweep folder (or the data folder scripts/jammed_states.py writes from one),
         per area fraction (--phi chooses them, default up to three) both states' networks of the first
         seed jammed twice, their superposition, and both states' histograms pooled over the seeds.
-  fig5  phi closest to 0.80: gamma_J^(1) and Z of the first jammed state against mu (Fig. 5).
+  fig5  phi closest to 0.80: gamma_J^(1) and Z of the first jammed state against mu, and the
+        time-averaged Z of the runs that did not jam (Fig. 5).
   fig6  mu = 0 sweep: as fig3 a-b, with Z = 4 (Fig. 6).
 
 Needs Debian's python3-matplotlib (headless: the Agg backend). Run with /usr/bin/python3.
@@ -218,25 +219,32 @@ def fig6(source, fig, options):
 
 
 def fig5(source, fig, options):
+    """gamma_J^(1) and Z of the first jammed state against mu, and beside Z the time-averaged Z of
+    the runs whose first stage did not jam (Fig. 5b); mu = inf and mu = 0 drawn at the ends of the
+    log axis."""
     runs = by_run(sweep_rows(source))
     phis = sorted({number(s[0]["area_fraction"]) for s in runs.values()})
     phi = min(phis, key=lambda p: abs(p - 0.80))
-    groups = {}
+    jam, flow = {}, {}
     for s in runs.values():
-        if number(s[0]["area_fraction"]) == phi and jammed(s, 0):
-            groups.setdefault(friction_value(s[0]["friction"]), []).append(s)
-    finite = [m for m in groups if not math.isinf(m)]
-    top = 2 * max(finite) if finite else 1.0
-    x = {m: (top if math.isinf(m) else m) for m in groups}
+        if number(s[0]["area_fraction"]) == phi:
+            (jam if jammed(s, 0) else flow).setdefault(friction_value(s[0]["friction"]), []).append(s)
+    finite = sorted({m for m in list(jam) + list(flow) if 0 < m < math.inf}) or [1.0]
+    top, bottom = 2 * finite[-1], finite[0] / 2
+    x = lambda m: top if math.isinf(m) else (bottom if m == 0 else m)  # noqa: E731
     fig.set_size_inches(9, 4)
     a, b = fig.subplots(1, 2)
-    for ax, value, label in ((a, lambda s: abs(number(s[0]["strain"])), r"$\gamma_J^{(1)}$"),
-                             (b, lambda s: number(s[0]["Z"]), "Z (jammed)")):
-        series = {x[m]: mean_se([value(s) for s in groups[m]]) for m in sorted(groups)}
-        plot_series(ax, dict(sorted(series.items())), label)
+    for ax, panels in ((a, [(jam, lambda s: abs(number(s[0]["strain"])), r"$\gamma_J^{(1)}$", "o")]),
+                       (b, [(jam, lambda s: number(s[0]["Z"]), "Z (jammed)", "o"),
+                            (flow, lambda s: number(s[0]["Z_time_average"]), r"$\langle Z \rangle$ (not jammed)", "s")])):
+        for groups, value, label, marker in panels:
+            series = {x(m): mean_se([value(s) for s in groups[m]]) for m in groups}
+            plot_series(ax, dict(sorted(series.items())), label, marker)
         ax.set_xscale("log")
-        ax.set_xlabel(r"$\mu$ ($\infty$ drawn at %g)" % top)
-        ax.set_ylabel(label)
+        ax.set_xlabel(r"$\mu$ ($\infty$ drawn at %g, 0 at %g)" % (top, bottom))
+        ax.legend(fontsize=8)
+    a.set_ylabel(r"$\gamma_J^{(1)}$")
+    b.set_ylabel("Z")
     fig.suptitle(r"$\phi$ = %g" % phi)
 
 

@@ -17,7 +17,7 @@ scripts/jammed_states.py writes from it (docs/validation/second_jam/).
   "<!-- end generated jammed states -->"; frictionless's (cases/frictionless_fine_N250.ini) that
   of "<!-- begin generated frictionless -->" and its end line.
 - Figures, PNG and PDF into the figures folder: fig3 (mu_inf), fig6 (frictionless, else mu0), fig5
-  (friction and mu_inf pooled), fig2 (second_jam's run at phi = 0.77, seed 1) and fig4
+  (friction, mu_inf and mu0 pooled), fig2 (second_jam's run at phi = 0.77, seed 1) and fig4
   (second_jam at phi = 0.77, 0.83, 0.85), each from the shipped files as well as from the run
   folders.
 
@@ -142,7 +142,8 @@ def figures(sweeps, out):
         figure("fig6", sweeps.get(FRICTIONLESS) or sweeps["mu0"], os.path.join(out, "fig6"))
     if sweeps.get("friction"):
         with tempfile.TemporaryDirectory() as pool:
-            sources = [sweeps["friction"]] + ([mu_inf] if mu_inf else [])
+            # mu = inf and mu = 0 at the ends of Fig. 5's axis (the sweeps' runs at the same phi).
+            sources = [sweeps["friction"]] + [sweeps[n] for n in ("mu_inf", "mu0") if n in sweeps]
             figure("fig5", pooled_table(sources, pool), os.path.join(out, "fig5"))
     states = sweeps.get(STATES)
     if not states:
