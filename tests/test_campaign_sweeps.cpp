@@ -88,7 +88,7 @@ TEST(CampaignSweeps, FrictionToThePapersStrainCap) {
 }
 
 TEST(CampaignSweeps, StiffnessStudyScalesTheEngagementRamp) {
-  const double defaultProduct = 150 * 2e-4;  // the defaults: k_n = 150, engagement over 2e-4 a
+  const double defaultProduct = 150 * 2e-4;  // k_n = 150, engagement over 2e-4 a (= 500 x 6e-5, today's defaults)
   for (const double kn : {150.0, 500.0, 1500.0}) {
     const std::string file = "kn_study_kn" + std::to_string(static_cast<int>(kn)) + ".ini";
     SCOPED_TRACE(file);
@@ -105,6 +105,21 @@ TEST(CampaignSweeps, StiffnessStudyScalesTheEngagementRamp) {
       EXPECT_NEAR(kn * c.real("friction", "engagement_overlap"), defaultProduct, 1e-12);
     }
     EXPECT_EQ(phi, (std::set<std::string>{"0.77", "0.80", "0.84"}));
+  }
+  // The overlap rule at N = 1000 (the default's choice): the old and the new default, phi = 0.80.
+  for (const double kn : {150.0, 500.0}) {
+    const std::string file = "kn_study_N1000_kn" + std::to_string(static_cast<int>(kn)) + ".ini";
+    SCOPED_TRACE(file);
+    const std::vector<app::SweepTask> tasks = app::expandSweep(sourceDir() / "cases" / file);
+    ASSERT_EQ(tasks.size(), 2u);
+    for (const app::SweepTask& t : tasks) {
+      const io::Case c = io::parseCaseText(t.caseText, t.name, app::caseSchema());
+      expectPaperProtocol(c);
+      EXPECT_EQ(c.integer("system", "particles"), 1000);
+      EXPECT_EQ(c.real("system", "area_fraction"), 0.80);
+      EXPECT_EQ(c.real("contact", "normal_stiffness"), kn);
+      EXPECT_NEAR(kn * c.real("friction", "engagement_overlap"), defaultProduct, 1e-12);
+    }
   }
 }
 

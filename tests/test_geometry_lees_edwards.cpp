@@ -261,7 +261,9 @@ TEST_P(ModelImages, WholeImageMovesChangeOnlyTheAffineVelocity) {
   const Snapshot s = evaluateAt(scene, moved, strain, 1.0, springs);
   expectSameState(s, "moved across the boundary");
   const Real gdot = reference.e.shearRate;
-  ASSERT_GT(std::abs(gdot), 1e-3) << "the image velocity needs a nonzero shear rate to be tested";
+  // The image velocity m gdot L_y is checked to 1e-9 of itself, so any shear rate far above
+  // round-off tests it; a jammed scene's (below 1e-8) would not.
+  ASSERT_GT(std::abs(gdot), 1e-5) << "the image velocity needs a nonzero shear rate to be tested";
   for (std::size_t i = 0; i < x.size(); ++i) {
     // Rates ~1 (plus gdot y ~ gdot L_y); the same round-off bound relative to gdot L_y.
     const Real tol = kImageTolerance * std::abs(gdot) * 3 * scene.ly;

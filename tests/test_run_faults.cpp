@@ -44,12 +44,28 @@ void expectSameResults(const fs::path& whole, const fs::path& resumed) {
   EXPECT_EQ(readFile(resumed / "final.conf"), readFile(whole / "final.conf"));
 }
 
+// The step counts of the uninterrupted run's stages, so that the cuts fall inside the stages
+// whatever the defaults make of the case.
+std::vector<long> stageSteps(const fs::path& dir) {
+  const io::Json stages = io::parseJson(readFile(dir / "summary.json")).at("stages");
+  std::vector<long> steps;
+  for (std::size_t k = 0; k < stages.size(); ++k) steps.push_back(stages.at(k).at("steps").get<long>());
+  return steps;
+}
+
 TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
   ASSERT_EQ(shearjam("run " + kCase + " --out whole").status, 0);
+  const std::vector<long> steps = stageSteps(path("whole"));
+  ASSERT_EQ(steps.size(), 3u);
+  ASSERT_GT(steps[0], 400) << "stage 0 must outlast the first periodic checkpoint (200 steps) by far";
+  ASSERT_GT(steps[2], 10);
   // Before the first periodic checkpoint, inside stage 0, inside stage 1 (SIGINT), stage 2 (SIGTERM).
   // (The shell reports a process killed by SIGKILL as 137.)
-  const std::vector<std::pair<std::string, int>> cuts{
-      {"1:KILL", 137}, {"300:KILL", 137}, {"1300:INT", 130}, {"1700:TERM", 143}};
+  const long inStage1 = steps[0] + steps[1] / 2, inStage2 = steps[0] + steps[1] + steps[2] / 2;
+  const std::vector<std::pair<std::string, int>> cuts{{"1:KILL", 137},
+                                                      {"300:KILL", 137},
+                                                      {std::to_string(inStage1) + ":INT", 130},
+                                                      {std::to_string(inStage2) + ":TERM", 143}};
   for (const auto& [cut, status] : cuts) {
     SCOPED_TRACE(cut);
     const std::string dir = "cut" + cut.substr(0, cut.find(':'));
@@ -62,7 +78,7 @@ TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
       const io::Json s = io::parseJson(readFile(path(dir) / "summary.json"));
       EXPECT_TRUE(s.at("interrupted").get<bool>());
       EXPECT_EQ(s.at("stages").back().at("end"), "interrupted");
-      EXPECT_EQ(s.at("stages").size(), cut == "1300:INT" ? 2u : 3u);
+      EXPECT_EQ(s.at("stages").size(), status == 130 ? 2u : 3u);
     } else {
       EXPECT_FALSE(fs::exists(path(dir) / "summary.json"));
     }
@@ -72,7 +88,7 @@ TEST_F(Cli, KilledOrStoppedRunsResumeToTheBitwiseSameResults) {
   }
   // Stopped twice, resumed twice.
   ASSERT_EQ(shearjam("run " + kCase + " --raise-after-steps 300:KILL --out again").status, 137);
-  ASSERT_EQ(shearjam("run --quiet --resume again --raise-after-steps 1200:INT").status, 130);
+  ASSERT_EQ(shearjam("run --quiet --resume again --raise-after-steps " + std::to_string(inStage1) + ":INT").status, 130);
   ASSERT_EQ(shearjam("run --quiet --resume again").status, 0);
   expectSameResults(path("whole"), path("again"));
 }
@@ -85,7 +101,11 @@ TEST_F(Cli, RunsWithLocatedContactEventsResumeToTheBitwiseSameResults) {
   ASSERT_EQ(shearjam("run " + located + " --out whole").status, 0);
   const io::Json s = io::parseJson(readFile(path("whole") / "summary.json"));
   ASSERT_GT(s.at("stages").at(0).at("work").at("located_events").get<long>(), 0) << "no event was located";
-  ASSERT_EQ(shearjam("run " + located + " --raise-after-steps 450:KILL --out cut").status, 137);
+  const std::vector<long> steps = stageSteps(path("whole"));
+  ASSERT_GT(steps.at(1), 20);
+  // Inside stage 1, after stage 0's located events.
+  const std::string cut = std::to_string(steps[0] + steps[1] / 2) + ":KILL";
+  ASSERT_EQ(shearjam("run " + located + " --raise-after-steps " + cut + " --out cut").status, 137);
   const Outcome resumed = shearjam("run --quiet --resume cut");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   expectSameResults(path("whole"), path("cut"));

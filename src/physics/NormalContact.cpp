@@ -19,9 +19,10 @@ Eigen::Matrix2d NormalContact::forceJacobian(const PairGeometry& g) const {
 }
 
 std::vector<ParameterDecl> normalContactParameters() {
-  return {realParameter("contact", "normal_stiffness", "F0/a", "150", 0, 1e9,
-                        "k_n; 150 is the smallest that kept the largest overlap during shear below 2% of a for "
-                        "phi 0.77-0.84 (docs/performance.md)",
+  return {realParameter("contact", "normal_stiffness", "F0/a", "500", 0, 1e9,
+                        "k_n; 500 keeps the largest overlap below 2% of a (the paper's rule) at N = 250, phi 0.77-0.84, "
+                        "and N = 1000, phi 0.80; 150 broke it at N = 500, phi 0.76-0.80 "
+                        "(docs/validation/kn_study/README.md)",
                         true)};
 }
 

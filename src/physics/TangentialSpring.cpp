@@ -121,9 +121,9 @@ std::vector<ParameterDecl> tangentialSpringParameters() {
   return {realParameter("friction", "tangential_stiffness", "F0/a", "0", 0, 1e9, "k_t; 0 means 0.5 k_n"),
           realParameter("friction", "relaxation_time", "t0", "1e-3", 0, 1,
                         "out of contact a spring relaxes as ds/dt = -s/tau", true),
-          realParameter("friction", "engagement_overlap", "a", "2e-4", 0, 0.1,
+          realParameter("friction", "engagement_overlap", "a", "6e-5", 0, 0.1,
                         "mu = inf only: the spring force engages linearly over this overlap (0: a jump at contact "
-                        "break)")};
+                        "break); the default engages it over the normal force k_n x 6e-5 = 0.03 F0 at k_n = 500")};
 }
 
 }  // namespace shearjam
