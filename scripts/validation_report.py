@@ -15,7 +15,8 @@ scripts/jammed_states.py writes from it (docs/validation/second_jam/).
   second_jam's (its results, the anisotropy of both jammed states and the overlap of their
   stressed particles) the text between "<!-- begin generated jammed states -->" and
   "<!-- end generated jammed states -->"; frictionless's (cases/frictionless_fine_N250.ini) that
-  of "<!-- begin generated frictionless -->" and its end line.
+  of "<!-- begin generated frictionless -->" and its end line; friction_gamma5's
+  (cases/friction_gamma5_N250.ini) that of "<!-- begin generated friction to gamma_max 5 -->".
 - Figures, PNG and PDF into the figures folder: fig3 (mu_inf), fig6 (frictionless, else mu0), fig5
   (friction, mu_inf and mu0 pooled), fig2 (second_jam's run at phi = 0.77, seed 1) and fig4
   (second_jam at phi = 0.77, 0.83, 0.85), each from the shipped files as well as from the run
@@ -39,10 +40,13 @@ ORDER = ["mu_inf", "mu0", "friction"]
 # The reversal sweeps run with the paper's protocol (gamma_max = 5, +1, -1, 0), each with its own
 # tables (other ensembles than the first campaign's, so never pooled with it):
 # cases/second_jammed_state_N250.ini (Figs. 2 and 4) and cases/frictionless_fine_N250.ini (Fig. 6).
-STATES, FRICTIONLESS = "second_jam", "frictionless"
+# cases/friction_gamma5_N250.ini reruns the first campaign's mu = 0.5 and 0.2 to gamma_max = 5
+# (stage +1 only): a table of its own.
+STATES, FRICTIONLESS, FRICTION5 = "second_jam", "frictionless", "friction_gamma5"
 # {block name: the sweeps whose tables fill it}, between "<!-- begin generated NAME -->" and
 # "<!-- end generated NAME -->".
-BLOCKS = {"tables": ORDER, "jammed states": [STATES], "frictionless": [FRICTIONLESS]}
+BLOCKS = {"tables": ORDER, "jammed states": [STATES], "frictionless": [FRICTIONLESS],
+          "friction to gamma_max 5": [FRICTION5]}
 
 
 def markers(block):
