@@ -8,7 +8,9 @@
 #  3. the same reversal sweep as second_jam (Figs. 2 and 4, the tables of both jammed states):
 #     scripts/jammed_states.py ships its small data folder, and the report from that folder gives
 #     the same tables and the same Figs. 2 and 4, pixel for pixel, as from the run folders;
-#  4. the scripts read older tables' rows (a zero-stress stage marked jammed) as at rest.
+#  4. the scripts read older tables' rows (a zero-stress stage marked jammed) as at rest, and
+#     scripts/phi_sj.py finds phi_SJ and its interval where the jam fraction and its Wilson
+#     bounds cross 1/2.
 # Usage: tests/validation_report_test.sh SHEARJAM_BINARY SOURCE_DIR
 set -euo pipefail
 BIN=$1; SRC=$2
@@ -101,6 +103,13 @@ grep -q "differ" "$WORK/err" || fail "--check did not say why: $(cat "$WORK/err"
 "$PY" - "$SRC/scripts" <<'PY'
 import sys
 sys.path.insert(0, sys.argv[1])
+from phi_sj import threshold
+# phi_SJ where half the runs jam, and where the Wilson bounds cross 1/2: N = 250's grid.
+assert threshold({0.74: (0, 10), 0.75: (3, 10), 0.76: (10, 10)}) == ["0.7529", "0.7468", "0.7564"], \
+    threshold({0.74: (0, 10), 0.75: (3, 10), 0.76: (10, 10)})
+# A grid whose lowest point already has half jamming bounds phi_SJ from above only.
+assert threshold({0.76: (5, 10), 0.77: (10, 10)})[0] == "< 0.76"
+assert threshold({0.76: (0, 10), 0.77: (1, 10)}) == ["> 0.77", "> 0.77", "> 0.77"]
 from figures import at_rest, jammed, zmin_every_step, zmin_fixed_interval
 from validation_tables import wilson
 # An older table's zero-stress stage that stopped: jammed 1, end jammed, no at_rest column.
