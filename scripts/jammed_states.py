@@ -36,7 +36,7 @@ NETWORK_COLUMNS = ["id", "radius", "x_first", "y_first", "stressed_first", "x_se
 
 
 def twice_jammed(source):
-    """[(name, stages)] of the mu = inf runs whose first and second stages both shear-jammed."""
+    """[(name, stages)] of the runs whose first and second stages both shear-jammed."""
     runs = by_run(sweep_rows(source))
     return sorted(((name, s) for name, s in runs.items() if jammed(s, 0) and jammed(s, 1)),
                   key=lambda kv: (number(kv[1][0]["area_fraction"]), int(kv[1][0]["seed"])))
@@ -72,6 +72,11 @@ def write_tsv(path, columns, rows, comment=None):
         writer.writeheader()
         writer.writerows(rows)
     os.replace(tmp, path)
+
+
+def copy_atomically(source, target):
+    shutil.copyfile(source, target + ".tmp")
+    os.replace(target + ".tmp", target)
 
 
 def network_rows(first, second):
@@ -122,8 +127,7 @@ def ship(source, out, phis):
     if not os.path.isdir(os.path.join(source, "runs")):
         fail(source + ": not a sweep folder with runs/")
     os.makedirs(os.path.join(out, "networks"), exist_ok=True)
-    shutil.copyfile(os.path.join(source, "sweep.tsv"), os.path.join(out, "sweep.tsv.tmp"))
-    os.replace(os.path.join(out, "sweep.tsv.tmp"), os.path.join(out, "sweep.tsv"))
+    copy_atomically(os.path.join(source, "sweep.tsv"), os.path.join(out, "sweep.tsv"))
     write_tsv(os.path.join(out, "stressed_overlap.tsv"), OVERLAP_COLUMNS, overlaps(source),
               "stressed particles (P_i > <P>) of the first and second jammed states; chance: the fraction "
               "of the first set stressed again if the second set were drawn at random")
@@ -135,8 +139,7 @@ def ship(source, out, phis):
     if reversal:
         folder = os.path.join(out, "fig2", reversal[0])
         os.makedirs(folder, exist_ok=True)
-        shutil.copyfile(os.path.join(runs, reversal[0], "timeseries.tsv"), os.path.join(folder, "timeseries.tsv.tmp"))
-        os.replace(os.path.join(folder, "timeseries.tsv.tmp"), os.path.join(folder, "timeseries.tsv"))
+        copy_atomically(os.path.join(runs, reversal[0], "timeseries.tsv"), os.path.join(folder, "timeseries.tsv"))
     print("wrote %s: sweep.tsv, stressed_overlap.tsv, networks/ (%s)%s" %
           (out, ", ".join("%g" % p for p in sorted(networks(out, phis))),
            ", fig2/%s/timeseries.tsv" % reversal[0] if reversal else ""))
