@@ -294,18 +294,28 @@ def run_histogram(stages, stage, folder):
     return json.load(open(summary))["stages"][stage].get("orientation_histogram") or None
 
 
-def pooled_histograms(source, stage):
-    """{phi: histogram} of the contacts between stressed particles in the jammed stage `stage`
-    (0: first, 1: second) of the mu = inf runs, pooled over the seeds."""
-    pooled = {}
-    for stages in by_run(sweep_rows(source)).values():
-        if not math.isinf(friction_value(stages[0]["friction"])) or not jammed(stages, stage):
+def pool_histograms(runs, folder, stage):
+    """({phi: histogram}, names of the runs without one): the contacts between stressed particles
+    in the jammed stage `stage` (0: first, 1: second) of the mu = inf runs {name: stages}, pooled
+    over the seeds; folder[name] is the run's sweep folder (None for a table alone)."""
+    pooled, lacking = {}, set()
+    for name, stages in runs.items():
+        if not (0 in stages and math.isinf(friction_value(stages[0]["friction"])) and jammed(stages, stage)):
             continue
-        h = run_histogram(stages, stage, None if os.path.isfile(source) else source)
-        if h:
-            phi = number(stages[0]["area_fraction"])
-            pooled[phi] = [x + y for x, y in zip(pooled.get(phi, [0] * len(h)), h)]
-    return pooled
+        h = run_histogram(stages, stage, folder[name])
+        if not h:
+            lacking.add(name)
+            continue
+        phi = number(stages[0]["area_fraction"])
+        pooled[phi] = [x + y for x, y in zip(pooled.get(phi, [0] * len(h)), h)]
+    return pooled, lacking
+
+
+def pooled_histograms(source, stage):
+    """pool_histograms over one sweep folder or table: {phi: histogram}."""
+    runs = by_run(sweep_rows(source))
+    folder = None if os.path.isfile(source) else source
+    return pool_histograms(runs, {name: folder for name in runs}, stage)[0]
 
 
 def draw_stressed(ax, side, layers):

@@ -23,14 +23,13 @@ table's orientation_histogram column, pooled over the seeds): |<exp(2 i theta)>|
 all along one axis) and the axis it points along. Sources without the histograms are named instead.
 """
 import cmath
-import json
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from figures import (at_rest, by_run, friction_value, jammed, mean_se, number, pooled_histograms,  # noqa: E402
-                     run_histogram, sweep_rows, zmin_every_step, zmin_fixed_interval)
+from figures import (at_rest, by_run, friction_value, jammed, mean_se, number, pool_histograms,  # noqa: E402
+                     pooled_histograms, sweep_rows, zmin_every_step, zmin_fixed_interval)
 import jammed_states  # noqa: E402
 
 Z95 = 1.959963984540054  # the 0.975 quantile of the standard normal distribution
@@ -139,21 +138,6 @@ def results_table(runs):
     return "\n".join(out)
 
 
-def histograms(runs, folder):
-    """{phi: pooled histogram} of the first jammed states at mu = inf, and the runs without one."""
-    pooled, lacking = {}, set()
-    for name, stages in runs.items():
-        if not (0 in stages and jammed(stages, 0) and math.isinf(friction_value(stages[0]["friction"]))):
-            continue
-        h = run_histogram(stages, 0, folder[name])
-        if not h:
-            lacking.add(name)
-            continue
-        phi = number(stages[0]["area_fraction"])
-        pooled[phi] = [x + y for x, y in zip(pooled.get(phi, [0] * len(h)), h)]
-    return pooled, lacking
-
-
 def anisotropy(h):
     """|<exp(2 i theta)>| of a histogram over [0, pi) (0: isotropic, 1: all along one axis) and the
     axis it points along, in degrees."""
@@ -164,7 +148,7 @@ def anisotropy(h):
 
 
 def anisotropy_table(runs, folder):
-    pooled, lacking = histograms(runs, folder)
+    pooled, lacking = pool_histograms(runs, folder, 0)
     out = []
     if pooled:
         counts = {}
