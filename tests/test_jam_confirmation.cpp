@@ -100,7 +100,6 @@ TEST(JamConfirmation, AJammedStageReportsTheTimeOfItsJamNotOfItsConfirmation) {
 namespace shearjam {
 namespace {
 
-// Two free discs in a sheared box: they move affinely (max|V| = 0) at gdot = sigma = 1.
 // The second reading of the trajectory's rate: the secant over the last two steps. A two-step
 // cycle at rest (the strain +d, -d, +d, h = 4.27 t0, as measured at k_n = 1500) reads zero where
 // the interpolant's derivative reads +-d/h; a steady or decaying flow reads at least its rate at
@@ -128,6 +127,7 @@ TEST(RecentStrain, TheSecantOverTwoStepsSeesATwoStepCycleStandStill) {
   EXPECT_FALSE(decay.twoStepRate());
 }
 
+// Two free discs in a sheared box: they move affinely (max|V| = 0) at gdot = sigma = 1.
 TEST(JamRoot, ReadsTheTrajectorysStrainRateWhereTheStepperGivesOne) {
   Scene scene;
   scene.lx = scene.ly = 40;
