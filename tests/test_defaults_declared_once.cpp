@@ -35,6 +35,17 @@ TEST(DefaultsDeclaredOnce, IntegratorSettingsAreTheSchemas) {
   EXPECT_EQ(s.maxStep, user.maxStep);  // explicit_max_step applies to explicit Euler only
 }
 
+// Forward Euler's step bound follows the contact stiffness (its stability limit is ~ 1 / k_n):
+// 1.5 / k_n unless the case gives one, which is 0.01 t0 at k_n = 150 where it was measured.
+TEST(DefaultsDeclaredOnce, ExplicitEulerStepBoundFollowsTheStiffness) {
+  const std::string euler = "integrator.method=explicit_euler";
+  EXPECT_DOUBLE_EQ(testing::userDefaults({euler}).integrator.maxStep,
+                   1.5 / testing::userDefaults().scene.contact->stiffness);
+  EXPECT_DOUBLE_EQ(testing::userDefaults({euler, "contact.normal_stiffness=150"}).integrator.maxStep, 0.01);
+  EXPECT_DOUBLE_EQ(testing::userDefaults({euler, "integrator.explicit_max_step=0.02"}).integrator.maxStep, 0.02);
+  EXPECT_DOUBLE_EQ(testing::userDefaults({euler, "effects.contact=off", "effects.friction=off"}).integrator.maxStep, 0.01);
+}
+
 TEST(DefaultsDeclaredOnce, PlanTolerancesAndOutputAreTheSchemas) {
   const app::RunSetup user = testing::userDefaults();
   const StagePlan p{};

@@ -11,10 +11,10 @@ std::vector<ParameterDecl> integratorParameters() {
           realParameter("integrator", "max_displacement", "a", "1e-3", 0, 1,
                         "explicit_euler: largest relative displacement per step (non-affine motion, springs, "
                         "shear across the largest particle)", true),
-          realParameter("integrator", "explicit_max_step", "t0", "0.01", 0, {},
-                        "explicit_euler: largest step. The cap alone is unstable once the motion stops "
-                        "(k_n = 150, phi = 0.86: a limit cycle at h = 0.039, none at 0.02); scale it as 1.5/k_n",
-                        true),
+          realParameter("integrator", "explicit_max_step", "t0", "0", 0, {},
+                        "explicit_euler: largest step; 0 means 1.5 / k_n (0.01 without contacts). The cap alone is "
+                        "unstable once the motion stops (k_n = 150, phi = 0.86: a limit cycle at h = 0.039, none "
+                        "at 0.02), and forward Euler's stability limit scales as 1 / k_n"),
           realParameter("integrator", "rtol", "", "1e-4", 1e-14, 0.1, "relative tolerance"),
           integerParameter("integrator", "max_order", "5", 1, 5, "largest BDF order"),
           choiceParameter("integrator", "newton_matrix", "system", {"system", "finite_difference"},

@@ -41,8 +41,12 @@ RunSetup setupFromCase(const io::Case& c) {
     }
   s.integrator.method = integrate::methodNamed(c.string("integrator", "method"));
   s.integrator.maxDisplacement = c.real("integrator", "max_displacement");
-  if (s.integrator.method == integrate::Method::ExplicitEuler)
-    s.integrator.maxStep = c.real("integrator", "explicit_max_step");
+  if (s.integrator.method == integrate::Method::ExplicitEuler) {
+    // Forward Euler's stability limit falls as 1 / k_n: the default bound follows the stiffness
+    // (0.01 t0 at k_n = 150, where it was measured; docs/numerics.md, "Explicit Euler").
+    const Real h = c.real("integrator", "explicit_max_step");
+    s.integrator.maxStep = h > 0 ? h : s.scene.contact ? 1.5 / s.scene.contact->stiffness : 0.01;
+  }
   s.integrator.rtol = c.real("integrator", "rtol");
   s.integrator.maxOrder = static_cast<int>(c.integer("integrator", "max_order"));
   s.integrator.newtonMatrix = integrate::newtonMatrixNamed(c.string("integrator", "newton_matrix"));
